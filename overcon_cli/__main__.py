@@ -1,0 +1,6 @@
+"""Allow ``python -m overcon_cli``."""
+
+from overcon_cli.cli import main
+
+if __name__ == "__main__":  # pragma: no cover
+    main()
