@@ -258,6 +258,180 @@ def _enumerate_table(res: Any, comps: list[Any], grounds: dict[str, Any]) -> Non
         render.text(f"differs from the paper: {c.what}: computed {c.computed}, published {c.published}")
 
 
+# -------------------------------------------------------------------------- check-rrrs
+
+
+def _check_one(cat: Any, path: str, samples: int, tol: float) -> dict[str, Any]:
+    from overcon_cli import families, rrrs
+
+    p = rrrs.load_params(path)
+    c = rrrs.solve(p, samples=samples, tol=tol)
+    fams = families.member_of(cat, p) if c.mobile else []
+    return {
+        "file": path, "name": p.name, "mobile": c.mobile, "mobility": 1 if c.mobile else 0,
+        "max_residual": c.max_residual, "motion": [list(iv) for iv in c.motion], "full_rotation": c.full_rotation,
+        "branches": [{"motion": [list(iv) for iv in b.motion], "full_rotation": b.full_rotation,
+                      "max_residual": float(b.residual.max())} for b in c.branches],
+        "families": fams, "table2_rows": families.printed_rows(cat, p) if c.mobile else [],
+        "coefficients": rrrs.coefficients(p), "notes": list(c.notes), "error": None, "_closure": c,
+    }
+
+
+@cli.command("check-rrrs")
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--samples", type=click.IntRange(min=8), default=3600, show_default=True, help="Samples of alpha13 over 360 degrees.")
+@click.option("--tol", type=click.FloatRange(min=0, min_open=True), default=1e-9, show_default=True,
+              help="Closure tolerance relative to the link scale.")
+@format_option
+@click.option("--table", "table_out", type=click.Path(dir_okay=False), default=None, help="Write the per-sample trace as CSV.")
+@click.option("--plot", "plot_out", type=click.Path(dir_okay=False), default=None, help="Plot residual and joint angles (needs matplotlib).")
+@click.pass_context
+def check_rrrs(ctx: click.Context, files: tuple[str, ...], samples: int, tol: float, fmt: str | None,
+               table_out: str | None, plot_out: str | None) -> None:
+    """Numeric loop closure of RRRS linkages: mobile or not, motion range, family (Eqs. 7-26).
+
+    Exit 0 when every file is mobile, 1 when some file is not mobile, 2 when some file could not be read.
+    """
+    from overcon_cli import render
+    from overcon_cli.errors import InputError
+
+    if plot_out:
+        from overcon_cli import export
+
+        export.require_matplotlib()
+    cat = _catalog(ctx)
+    results = []
+    for path in files:
+        try:
+            results.append(_check_one(cat, path, samples, tol))
+        except InputError as e:
+            click.echo(f"overcon: error: {e}", err=True)
+            results.append({"file": path, "name": None, "mobile": False, "mobility": 0, "max_residual": None,
+                            "motion": [], "full_rotation": False, "families": [], "error": str(e)})
+    closures = [(r["file"], r.pop("_closure")) for r in results if "_closure" in r]
+    if table_out or plot_out:
+        from overcon_cli import export
+
+        if table_out:
+            export.trace_csv(closures, table_out)
+        if plot_out:
+            export.plot_closures(closures, plot_out)
+    if _fmt(ctx, fmt) == "json":
+        render.emit_json(results[0] if len(results) == 1 else results)
+    else:
+        rows = []
+        for r in results:
+            if r["error"]:
+                rows.append((r["file"], "", "error", "", "", "", r["error"]))
+                continue
+            motion = ", ".join(f"{a:.1f}..{b:.1f}" for a, b in r["motion"]) or "-"
+            rows.append((r["file"], r["name"], "mobile" if r["mobile"] else "not mobile", f"{r['max_residual']:.2e}",
+                         motion, "yes" if r["full_rotation"] else "no", ", ".join(r["families"]) or "-"))
+        render.table("RRRS loop closure", ["file", "name", "verdict", "max residual", "motion (deg)", "full turn",
+                                           "families"], rows, caption=f"tolerance {tol:g} x link scale, {samples} samples")
+    if any(r["error"] for r in results):
+        ctx.exit(2)
+    if not all(r["mobile"] for r in results):
+        ctx.exit(1)
+
+
+def _setting(_: click.Context, __: click.Parameter, values: tuple[str, ...]) -> dict[str, float]:
+    out = {}
+    for item in values:
+        key, sep, val = item.partition("=")
+        try:
+            if not sep:
+                raise ValueError
+            out[key.strip()] = float(val)
+        except ValueError:
+            raise click.BadParameter(f"'{item}' is not KEY=NUMBER") from None
+    return out
+
+
+@cli.command("synth-rrrs")
+@click.argument("family")
+@click.option("--set", "settings", multiple=True, callback=_setting, help="KEY=VALUE (angles in degrees), repeatable.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), default=None, help="Write params.yaml here (default stdout).")
+@click.option("--name", default=None, help="Name written into the file.")
+@click.pass_context
+def synth_rrrs(ctx: click.Context, family: str, settings: dict[str, float], output: str | None, name: str | None) -> None:
+    """Write RRRS parameters that satisfy a Table 2 family's conditions (Eq. 26 for new-asymmetric)."""
+    import yaml
+
+    from overcon_cli import families
+
+    cat = _catalog(ctx)
+    try:
+        fam = cat.family(family)
+    except KeyError:
+        ids = ", ".join(f.id for f in cat.rrrs_families)
+        raise click.BadParameter(f"unknown family '{family}' (known: {ids})", param_hint="FAMILY") from None
+    p = families.synthesize(fam, settings, name)
+    text = yaml.safe_dump(p.to_mapping("deg"), sort_keys=False)
+    if output:
+        with open(output, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        click.echo(f"wrote {output}", err=True)
+    else:
+        click.echo(text, nl=False)
+
+
+# ------------------------------------------------------------------------------ verify
+
+
+@cli.command("verify")
+@click.option("--mobility", "mob", type=click.Choice(["2", "3", "4", "5", "all"]), default="all", show_default=True)
+@click.option("--conditions", type=click.Choice(["angular", "linear-angular", "all"]), default="angular", show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the random geometry.")
+@click.option("--trials", type=click.IntRange(min=1), default=3, show_default=True, help="Random geometries per loop.")
+@click.option("--example", "example", default=None, help="Verify a Table 9 manipulator instead (9.1 .. 9.4).")
+@click.option("--group", "group", type=click.IntRange(1, 14), default=None, help="Verify structural group N (M = 0).")
+@format_option
+@click.pass_context
+def verify_cmd(ctx: click.Context, mob: str, conditions: str, seed: int, trials: int, example: str | None,
+               group: int | None, fmt: str | None) -> None:
+    """Certify numerically that enumerated bondings have the mobility the rule claims.
+
+    Exit 0 when every requested loop is certified, 1 otherwise.
+    """
+    from overcon_cli import enumeration, render, verification
+
+    cat = _catalog(ctx)
+    jobs: list[tuple[str, Any, int]] = []
+    if example is not None:
+        eid = example if example.startswith("ex-") else f"ex-{example}"
+        try:
+            ex = cat.example(eid)
+        except KeyError:
+            raise click.BadParameter(f"unknown example '{example}' (known: "
+                                     f"{', '.join(e.number for e in cat.example_manipulators)})", param_hint="--example") from None
+        jobs.append((ex.id, ex.blocks, ex.mobility))
+    elif group is not None:
+        g = cat.group(f"sg-{group}")
+        jobs.append((g.id, g.blocks, 0))
+    else:
+        ms = None if mob == "all" else [int(mob)]
+        classes = enumeration.CLASSES if conditions == "all" else (conditions,)
+        jobs = [(b.id, b.blocks, b.mobility) for b in enumeration.enumerate_bondings(cat, ms, classes).bondings]
+    verdicts = []
+    with render.progress(len(jobs), "verifying") as bar:
+        for ident, blocks, expected in jobs:
+            verdicts.append(verification.verify_blocks(ident, blocks, expected, seed, trials))
+            bar.advance()
+    if _fmt(ctx, fmt) == "json":
+        render.emit_json([v.as_dict() for v in verdicts])
+    else:
+        rows = [(v.id, v.expected_mobility, v.instantaneous_mobility, v.finite_mobility,
+                 "-" if v.max_residual is None else f"{v.max_residual:.1e}", " ".join(map(str, v.locked_joints)) or "-",
+                 "yes" if v.certified else "NO", v.reason) for v in verdicts]
+        ok = sum(v.certified for v in verdicts)
+        render.table("Mobility certification", ["id", "expected", "instantaneous", "finite", "max residual", "locked",
+                                                "certified", "note"], rows,
+                     caption=f"{ok}/{len(verdicts)} certified; seed {seed}, {trials} trial(s) each")
+    if not all(v.certified for v in verdicts):
+        ctx.exit(1)
+
+
 def main() -> None:
     """Console-script entry point."""
     cli.main()
