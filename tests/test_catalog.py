@@ -93,3 +93,19 @@ def test_catalog_show_and_validate(runner):
     assert res.exit_code == 0 and "valid" in res.stdout
     res = runner.invoke(cli, ["catalog", "list"])
     assert res.exit_code == 0 and "structural_groups (14)" in res.stdout
+
+
+def test_installed_package_ships_the_catalog(tmp_path):
+    """The console script of an installed overcon reads the catalog from inside the package."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+
+    exe = shutil.which("overcon", path=os.path.dirname(sys.executable)) or shutil.which("overcon")
+    if exe is None:
+        pytest.skip("overcon is not installed in this environment")
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "OVERCON_CATALOG")}
+    out = subprocess.run([exe, "catalog", "validate"], cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "catalog_data" in out.stdout
