@@ -87,18 +87,11 @@ def loop_conditions(blocks: Sequence[Block], junction: str, unicode: bool = True
 
 def _block_text(block: Block, ee_pos: int | None, unicode: bool) -> str:
     k = len(block.joints)
-    if unicode and block.kind == "P":
-        marks = ["$" + _OVER] * k
-    elif unicode and block.kind == "T":
-        marks = ["$"] * k
-    else:
-        marks = ["$"] * k
-    sep = ["" for _ in range(k - 1)]
-    if unicode and block.kind == "T":
-        sep = ["⊥"] * (k - 1)
+    mark = "$" + _OVER if unicode and block.kind == "P" else "$"
+    sep = ["⊥" if unicode and block.kind == "T" else ""] * (k - 1)
     if ee_pos is not None:
-        sep[ee_pos] = sep[ee_pos] + ("•" if unicode else "*")
-    body = marks[0] + "".join(s + m for s, m in zip(sep, marks[1:]))
+        sep[ee_pos] += "•" if unicode else "*"
+    body = mark + "".join(s + mark for s in sep)
     if block.kind == "S":
         return f"({body})"
     if not unicode:
