@@ -193,16 +193,6 @@ class Catalog:
     def example(self, eid: str) -> ExampleManipulator:
         return _find(self.example_manipulators, eid, "example manipulator")
 
-    def chain_with_joints(self, k: int) -> EndEffectorChain:
-        for c in self.end_effector_chains:
-            if c.joints == k:
-                return c
-        raise KeyError(f"no end-effector chain with {k} joints")
-
-    @property
-    def block_kinds(self) -> frozenset[str]:
-        return frozenset(c.block_kind for c in self.joint_conditions if c.block_kind)
-
 
 def _find(items: Iterable[Any], key: str, what: str) -> Any:
     for item in items:

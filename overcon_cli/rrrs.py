@@ -193,10 +193,6 @@ class Closure:
         best = np.min(np.stack([b.residual for b in self.branches]), axis=0)
         return float(best.max())
 
-    @property
-    def min_residual(self) -> float:
-        return float(min(b.residual.min() for b in self.branches))
-
 
 def _runs_mask(closed: NDArray[np.bool_]) -> NDArray[np.bool_]:
     """Keep only runs of at least MIN_RUN closed samples (cyclically)."""
