@@ -8,8 +8,8 @@ import subprocess
 import sys
 import time
 
-from overcon_cli.catalog import load_catalog
-from overcon_cli.enumeration import enumerate_bondings
+from overcon_cli.data.catalog import load_catalog
+from overcon_cli.design.enumeration import enumerate_bondings
 
 
 def main() -> None:
@@ -29,15 +29,36 @@ def main() -> None:
     cold = []
     for _ in range(3):
         t = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "overcon_cli", "enumerate", "--mobility", "all", "--conditions", "all",
-                        "--format", "json"], check=True, capture_output=True)
+        subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "overcon_cli",
+                "enumerate",
+                "--mobility",
+                "all",
+                "--conditions",
+                "all",
+                "--format",
+                "json",
+            ],
+            check=True,
+            capture_output=True,
+        )
         cold.append(time.perf_counter() - t)
     print(f"catalog load (first, cold cache): {t_load * 1000:.1f} ms")
-    print(f"enumerate all M, both kinds: {res.total} bondings, {res.candidates} candidates, "
-          f"{res.duplicates} isomorphic duplicates dropped")
-    print(f"  median {statistics.median(runs) * 1000:.1f} ms, best {min(runs) * 1000:.1f} ms (target < 500 ms)")
+    print(
+        f"enumerate all M, both kinds: {res.total} bondings, {res.candidates} candidates, "
+        f"rejected {res.rejected}"
+    )
+    print(
+        f"  median {statistics.median(runs) * 1000:.1f} ms, best {min(runs) * 1000:.1f} ms (target < 500 ms)"
+    )
     print(f"overcon --help (process): median {statistics.median(helps) * 1000:.1f} ms (target < 300 ms)")
-    print(f"overcon enumerate --conditions all --format json (process): median {statistics.median(cold) * 1000:.1f} ms")
+    print(
+        "overcon enumerate --conditions all --format json (process): "
+        f"median {statistics.median(cold) * 1000:.1f} ms"
+    )
 
 
 if __name__ == "__main__":

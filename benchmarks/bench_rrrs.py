@@ -10,10 +10,16 @@ import time
 
 import numpy as np
 
-from overcon_cli.catalog import load_catalog
-from overcon_cli.families import synthesize
-from overcon_cli.rrrs import solve
-from overcon_cli.unitvec import closure_point
+from overcon_cli.kinematics.families import synthesize
+from overcon_cli.kinematics.rrrs import solve, unit_vectors
+
+
+def closure_point(lengths, th, a24, a35, a46, a57):
+    """Left side of Eq. (8) at one sample (a13 e2 + a24 e3 + ... + a68 e7)."""
+    e = unit_vectors(np.array([th]), a24, np.array([a35]), a46, np.array([a57]))
+    return np.array(
+        [sum(a * e[k][i][0] for a, k in zip(lengths, range(2, 8), strict=False)) for i in range(3)]
+    )
 
 
 def baseline(p, thetas):
@@ -38,7 +44,7 @@ def main() -> None:
     ap.add_argument("--samples", type=int, default=200_000)
     ap.add_argument("--baseline-samples", type=int, default=2_000)
     args = ap.parse_args()
-    p = synthesize(load_catalog().family("new-asymmetric"))
+    p = synthesize("new-asymmetric")
     solve(p, samples=1000)  # warm up
     times = []
     for _ in range(5):
@@ -50,10 +56,14 @@ def main() -> None:
     t = time.perf_counter()
     worst = baseline(p, th)
     slow = (time.perf_counter() - t) / args.baseline_samples
-    print(f"closed form: {args.samples} samples in {min(times) * 1000:.1f} ms = {fast * 1e9:.0f} ns/sample, "
-          f"max residual {c.max_residual:.1e}")
-    print(f"least_squares baseline: {args.baseline_samples} samples, {slow * 1e6:.0f} us/sample, "
-          f"max residual {worst:.1e}")
+    print(
+        f"closed form: {args.samples} samples in {min(times) * 1000:.1f} ms = {fast * 1e9:.0f} ns/sample, "
+        f"max residual {c.max_residual:.1e}"
+    )
+    print(
+        f"least_squares baseline: {args.baseline_samples} samples, {slow * 1e6:.0f} us/sample, "
+        f"max residual {worst:.1e}"
+    )
     print(f"speed-up per sample: {slow / fast:.0f}x (target >= 1000x)")
 
 

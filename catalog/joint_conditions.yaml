@@ -1,7 +1,12 @@
 # Table 1: structural bondings of joints (joint-axis conditions).
 # block_kind: the code a block of joints with this condition carries in a chain
 # (P parallel, S spherical / one common point, T skew-perpendicular, L arbitrary Bennett-type).
+# `notation` writes a block of three joints of this kind in each style; `marks` holds the
+# end-effector mark (after the joint it follows) and the text joining two blocks.
 kind: joint_conditions
+marks:
+  ee: {ascii: "*", unicode: "\u2022"}
+  join: "-"
 entries:
   - id: parallel
     name: Parallel axes

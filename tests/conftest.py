@@ -1,10 +1,7 @@
-import shutil
-from pathlib import Path
-
 import pytest
 from click.testing import CliRunner
 
-from overcon_cli.catalog import default_root, load_catalog
+from overcon_cli.data.catalog import FILES, default_root, load_catalog
 
 
 @pytest.fixture(scope="session")
@@ -23,7 +20,6 @@ def catalog_copy(tmp_path):
     root = default_root()
     dst = tmp_path / "catalog"
     dst.mkdir()
-    for item in root.iterdir():
-        if item.name.endswith(".yaml"):
-            (dst / item.name).write_text(item.read_text(encoding="utf-8"), encoding="utf-8")
+    for name in FILES.values():
+        (dst / name).write_text(root.joinpath(name).read_text(encoding="utf-8"), encoding="utf-8")
     return dst

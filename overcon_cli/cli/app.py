@@ -1,0 +1,143 @@
+"""The ``overcon`` command group and the one place errors become exit codes.
+
+Exit codes: 0 success; 1 a check did not pass (not mobile, not certified, counts differ from the
+paper); 2 bad input, bad option or an output that could not be written (one line on stderr, no
+traceback); 3 internal error (a bug: one line, rerun with ``--debug`` for the traceback);
+130 interrupted (Ctrl-C).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+import click
+
+from overcon_cli import __version__
+from overcon_cli.cli.options import catalog_option, common
+from overcon_cli.cli.state import state
+from overcon_cli.model.errors import OverconError, one_line
+
+__all__ = [
+    "EXIT_FAILED",
+    "EXIT_INPUT",
+    "EXIT_INTERNAL",
+    "EXIT_INTERRUPTED",
+    "EXIT_OK",
+    "OverconGroup",
+    "cli",
+    "main",
+]
+
+EXIT_OK, EXIT_FAILED, EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
+
+
+class _Reported(Exception):
+    """An error already turned into its one-line message and exit code."""
+
+    def __init__(self, message: str, code: int) -> None:
+        super().__init__(message)
+        self.code = code
+
+
+class OverconGroup(click.Group):
+    """A click group whose errors are one line on stderr with a documented exit code."""
+
+    def invoke(self, ctx: click.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except (click.exceptions.Exit, click.exceptions.Abort, click.UsageError, _Reported):
+            raise
+        except click.ClickException as exc:
+            raise _Reported(exc.format_message(), EXIT_INPUT) from None
+        except OverconError as exc:
+            if state(ctx).debug:
+                raise
+            raise _Reported(str(exc), EXIT_INPUT) from None
+        except KeyboardInterrupt:
+            raise
+        except BrokenPipeError:
+            raise
+        except Exception as exc:  # a bug: stay one line unless --debug
+            if state(ctx).debug:
+                raise
+            raise _Reported(
+                f"internal error: {type(exc).__name__}: {exc} (rerun with --debug)", EXIT_INTERNAL
+            ) from None
+
+    def main(self, args: Sequence[str] | None = None, prog_name: str | None = None, **extra: Any) -> Any:  # type: ignore[override]
+        extra.pop("standalone_mode", None)
+        try:
+            rv = super().main(args, prog_name or "overcon", standalone_mode=False, **extra)
+        except click.exceptions.Exit as exc:
+            sys.exit(exc.exit_code)
+        except (click.exceptions.Abort, KeyboardInterrupt):
+            _say("interrupted")
+            sys.exit(EXIT_INTERRUPTED)
+        except click.UsageError as exc:
+            hint = f" (try '{exc.ctx.command_path} --help')" if exc.ctx is not None else ""
+            _say(f"error: {exc.format_message()}{hint}")
+            sys.exit(EXIT_INPUT)
+        except _Reported as exc:
+            _say(f"error: {exc}" if exc.code != EXIT_INTERNAL else str(exc))
+            sys.exit(exc.code)
+        except BrokenPipeError:
+            _quiet_stdout()
+            sys.exit(EXIT_OK)
+        sys.exit(rv if isinstance(rv, int) else EXIT_OK)
+
+
+def _say(message: str) -> None:
+    with contextlib.suppress(OSError):  # stderr gone too
+        click.echo(f"overcon: {one_line(message, 1000)}", err=True)
+
+
+def _quiet_stdout() -> None:
+    """After a broken pipe, point stdout at devnull so the interpreter's flush stays silent."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+
+
+@click.group(
+    "overcon",
+    cls=OverconGroup,
+    invoke_without_command=True,
+    context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100},
+)
+@click.version_option(__version__, prog_name="overcon")
+@catalog_option
+@common
+@click.pass_context
+def cli(ctx: click.Context) -> None:
+    """Structural synthesis of overconstrained parallel manipulators with general constraint one.
+
+    Exit codes: 0 ok; 1 a check did not pass; 2 bad input, option or output; 3 internal error;
+    130 interrupted.
+    """
+    state(ctx)
+    if ctx.invoked_subcommand is None:
+        click.echo(ctx.get_help())
+
+
+def register() -> None:
+    """Attach every command module's commands to :data:`cli`."""
+    from overcon_cli.cli import catalog_cmds, design_cmds, rrrs_cmds
+
+    for module in (catalog_cmds, design_cmds, rrrs_cmds):
+        for command in module.COMMANDS:
+            cli.add_command(command)
+
+
+register()
+
+
+def main() -> None:
+    """Console-script entry point."""
+    cli.main()

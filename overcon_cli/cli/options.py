@@ -1,0 +1,170 @@
+"""Options shared by several commands, each defined once (in the style of pip-tools).
+
+Choices that are facts of the catalog (mobilities, structural groups, examples, families) are
+checked against the catalog in use when the option is converted, not fixed in the code.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Any, TypeVar
+
+import click
+
+from overcon_cli.cli.state import state
+
+__all__ = [
+    "FORMATS",
+    "CatalogChoice",
+    "catalog_option",
+    "classes",
+    "common",
+    "conditions_option",
+    "mobilities",
+    "mobility_option",
+]
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+FORMATS = ("table", "json", "csv")
+
+
+def _set(attr: str) -> Callable[[click.Context, click.Parameter, Any], None]:
+    def callback(ctx: click.Context, _: click.Parameter, value: Any) -> None:
+        if value is not None and value is not False and value != 0:
+            setattr(state(ctx), attr, value)
+
+    return callback
+
+
+def _catalog_path(ctx: click.Context, _: click.Parameter, value: str | None) -> None:
+    if value is not None:
+        state(ctx).catalog_path = value
+
+
+def common(f: F) -> F:
+    """``--format``, ``--debug``, ``--quiet``, ``--verbose``: accepted before or after a command."""
+    decorators = [
+        click.option(
+            "--format",
+            "fmt",
+            type=click.Choice(FORMATS),
+            default=None,
+            expose_value=False,
+            callback=_set("fmt"),
+            help="Output format; results go to stdout.",
+            is_eager=True,
+        ),
+        click.option(
+            "--debug",
+            is_flag=True,
+            default=False,
+            expose_value=False,
+            callback=_set("debug"),
+            help="Show a traceback on errors.",
+            is_eager=True,
+        ),
+        click.option(
+            "-q",
+            "--quiet",
+            is_flag=True,
+            default=False,
+            expose_value=False,
+            callback=_set("quiet"),
+            help="No progress or log lines on stderr.",
+            is_eager=True,
+        ),
+        click.option(
+            "-v",
+            "--verbose",
+            count=True,
+            expose_value=False,
+            callback=_set("verbose"),
+            help="More log lines on stderr.",
+            is_eager=True,
+        ),
+    ]
+    for d in reversed(decorators):
+        f = d(f)
+    return f
+
+
+catalog_option = click.option(
+    "--catalog",
+    "catalog_path",
+    type=click.Path(file_okay=False),
+    envvar="OVERCON_CATALOG",
+    default=None,
+    expose_value=False,
+    callback=_catalog_path,
+    is_eager=True,
+    help="Catalog directory to use instead of the packaged one [env: OVERCON_CATALOG].",
+)
+
+
+class CatalogChoice(click.ParamType):  # type: ignore[type-arg]
+    """A value that must name something the catalog in use has (checked at conversion)."""
+
+    def __init__(self, what: str, values: Callable[[Any], Sequence[str]], extra: Sequence[str] = ()) -> None:
+        self.name, self.what, self._values, self.extra = what, what, values, tuple(extra)
+
+    def choices(self, ctx: click.Context | None) -> list[str]:
+        cat = state(ctx).catalog() if ctx is not None else _packaged()
+        return [*self._values(cat), *self.extra]
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> str:
+        text = str(value)
+        known = self.choices(ctx)
+        if text not in known:
+            self.fail(
+                f"{text!r} is not a {self.what} of the catalog (choose from {', '.join(known)})", param, ctx
+            )
+        return text
+
+    def shell_complete(self, ctx: click.Context, param: click.Parameter, incomplete: str) -> list[Any]:
+        from click.shell_completion import CompletionItem
+
+        return [CompletionItem(c) for c in self.choices(ctx) if c.startswith(incomplete)]
+
+
+def _packaged() -> Any:
+    from overcon_cli.data.catalog import load_catalog
+
+    return load_catalog()
+
+
+MOBILITY = CatalogChoice("mobility", lambda cat: [str(m) for m in cat.mobilities()], extra=("all",))
+GROUP = CatalogChoice("structural group number", lambda cat: [str(g.number) for g in cat.structural_groups])
+EXAMPLE = CatalogChoice(
+    "Table 9 example",
+    lambda cat: [e.number for e in cat.example_manipulators] + [e.id for e in cat.example_manipulators],
+)
+FAMILY = CatalogChoice("RRRS family", lambda cat: [f.id for f in cat.rrrs_families])
+CLASS_CHOICES = ("angular", "linear-angular", "all")
+
+mobility_option = click.option(
+    "--mobility",
+    "mob",
+    type=MOBILITY,
+    default="all",
+    show_default=True,
+    metavar="M|all",
+    help="Manipulator mobility M (Eq. 33) to list; the catalog's end-effector chains give the choices.",
+)
+conditions_option = click.option(
+    "--conditions",
+    type=click.Choice(CLASS_CHOICES),
+    default="angular",
+    show_default=True,
+    help="Angular (Table 7) or linear-angular (Table 8) bondings, or all.",
+)
+
+
+def mobilities(value: str) -> list[int] | None:
+    """``all`` -> None (every mobility), else the one mobility."""
+    return None if value == "all" else [int(value)]
+
+
+def classes(value: str) -> tuple[str, ...] | None:
+    """``all`` -> None (every class), else the one class."""
+    return None if value == "all" else (value,)

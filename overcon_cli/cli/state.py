@@ -1,0 +1,67 @@
+"""Per-invocation state of the command line: global settings, the catalog, writing reports."""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import click
+
+__all__ = ["State", "state"]
+
+if TYPE_CHECKING:
+    from overcon_cli.data.catalog import Catalog
+    from overcon_cli.output.report import Report
+
+
+@dataclass
+class State:
+    """Settings shared by every command of one invocation (``ctx.obj``)."""
+
+    fmt: str = "table"
+    catalog_path: str | None = None
+    debug: bool = False
+    verbose: int = 0
+    quiet: bool = False
+    _catalog: Catalog | None = field(default=None, repr=False)
+
+    def catalog(self) -> Catalog:
+        """The catalog in use (loaded once)."""
+        if self._catalog is None:
+            from overcon_cli.data.catalog import load_catalog
+
+            self._catalog = load_catalog(self.catalog_path)
+        return self._catalog
+
+    def emit(self, report: Report, fmt: str | None = None) -> None:
+        """Write a report to stdout in the requested format."""
+        fmt = fmt or self.fmt
+        if fmt == "json":
+            from overcon_cli.output.formats import write_json
+
+            write_json(report, sys.stdout)
+        elif fmt == "csv":
+            from overcon_cli.output.formats import write_csv
+
+            write_csv(report, sys.stdout)
+        else:
+            from overcon_cli.output.render import write_table
+
+            write_table(report, sys.stdout)
+
+    def info(self, message: str) -> None:
+        """A progress or log line on stderr (silent with ``--quiet``)."""
+        if not self.quiet:
+            from overcon_cli.model.errors import one_line
+
+            click.echo(one_line(message, 2000), err=True)
+
+
+def state(ctx: click.Context | None = None) -> State:
+    """The :class:`State` of the current invocation."""
+    ctx = ctx or click.get_current_context()
+    root = ctx.find_root()
+    if not isinstance(root.obj, State):
+        root.obj = State()
+    return root.obj

@@ -1,0 +1,4 @@
+"""Numeric kinematics: screws, loop geometry, certification of mobility, the RRRS closure.
+
+Pure functions on numpy arrays; imports only :mod:`overcon_cli.model`.
+"""

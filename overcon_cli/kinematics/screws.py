@@ -1,0 +1,100 @@
+"""Joint screws of a single loop, their rank, and the product-of-exponentials closure.
+
+A loop of n revolute joints is given by its n axis lines at one configuration: a point and a unit
+direction each (link i is the rigid body between axes i and i+1). Its closure is the product of
+exponentials ``exp(xi_1 theta_1) ... exp(xi_n theta_n) = I`` with joint twists
+``xi_i = (w_i, p_i x w_i)``; the loop's instantaneous mobility is n minus the rank of the 6 x n
+screw matrix.
+
+>>> import numpy as np
+>>> pts = np.zeros((3, 3)); dirs = np.eye(3)
+>>> screw_rank(pts, dirs)
+3
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["RANK_TOL", "closure_and_jacobian", "rank_and_kernel", "screw_rank", "twists", "unit"]
+
+Array = NDArray[np.float64]
+RANK_TOL = 1e-8
+
+
+def unit(v: Array) -> Array:
+    """Normalise along the last axis.
+
+    >>> unit(np.array([3.0, 4.0, 0.0])).tolist()
+    [0.6, 0.8, 0.0]
+    """
+    out: Array = v / np.linalg.norm(v, axis=-1, keepdims=True)
+    return out
+
+
+def twists(pts: Array, dirs: Array) -> Array:
+    """Joint twists ``(w, p x w)``, one row per joint."""
+    return np.hstack([dirs, np.cross(pts, dirs)])
+
+
+def screw_rank(pts: Array, dirs: Array) -> int:
+    """Rank of a set of joint screws (dependent screws give a rank below their number).
+
+    >>> screw_rank(np.array([[0.0, 0, 0], [1, 0, 0]]), np.array([[0.0, 0, 1], [0, 0, 1]]))
+    2
+    """
+    if len(pts) == 0:
+        return 0
+    s = np.linalg.svd(twists(pts, dirs), compute_uv=False)
+    return int((s > RANK_TOL * max(1.0, float(s[0]))).sum())
+
+
+def rank_and_kernel(J: Array) -> tuple[int, Array]:
+    """Numerical rank of a Jacobian and an orthonormal basis of its kernel (columns)."""
+    _, s, vt = np.linalg.svd(J)
+    r = int((s > RANK_TOL * max(1.0, float(s[0]))).sum()) if s.size else 0
+    return r, vt[r:].T
+
+
+def closure_and_jacobian(xis: Array, th: Array) -> tuple[Array, Array]:
+    """Closure error twist (rotation vector, translation) and the spatial Jacobian at ``th``.
+
+    Column i of the Jacobian is ``Ad(g_1 ... g_{i-1}) xi_i``; ``g_i = exp(xi_i theta_i)`` by
+    Rodrigues' formula. At ``th = 0`` the loop is closed and the Jacobian's columns are the twists.
+
+    Parameters
+    ----------
+    xis : (n, 6) array
+        Joint twists at the reference configuration.
+    th : (n,) array
+        Joint angles relative to the reference configuration.
+
+    Returns
+    -------
+    error : (6,) array
+        Rotation vector and translation of ``g_1 ... g_n`` (zero when the loop closes).
+    J : (6, n) array
+        Spatial Jacobian.
+    """
+    n = len(th)
+    w, v = xis[:, :3], xis[:, 3:]
+    W = np.zeros((n, 3, 3))
+    W[:, 0, 1], W[:, 0, 2], W[:, 1, 2] = -w[:, 2], w[:, 1], -w[:, 0]
+    W[:, 1, 0], W[:, 2, 0], W[:, 2, 1] = w[:, 2], -w[:, 1], w[:, 0]
+    Ri = np.eye(3) + np.sin(th)[:, None, None] * W + (1 - np.cos(th))[:, None, None] * (W @ W)
+    c = np.cross(w, v)
+    pi = c - np.einsum("nij,nj->ni", Ri, c) + w * np.einsum("ni,ni->n", w, v)[:, None] * th[:, None]
+    R, p = np.eye(3), np.zeros(3)
+    J = np.empty((6, n))
+    for i in range(n):
+        Rw = R @ w[i]
+        J[:3, i] = Rw
+        J[3:, i] = np.cross(p, Rw) + R @ v[i]
+        p = R @ pi[i] + p
+        R = R @ Ri[i]
+    cth = min(1.0, max(-1.0, (R[0, 0] + R[1, 1] + R[2, 2] - 1) / 2))
+    ang = float(np.arccos(cth))
+    vee = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / 2
+    rot = vee * (ang / np.sin(ang)) if ang > 1e-9 else vee
+    return np.concatenate([rot, p]), J

@@ -1,0 +1,98 @@
+"""Kinematic chains as networkx graphs: links are nodes, joints are edges.
+
+Each joint (edge) carries its number ``joint``, its axis-condition tag ``kind`` (P, S, T, L) and
+its ``block`` index; each link (node) carries its ``role`` (``ee``, ``ground`` or ``link``) and a
+``junction`` tag when it joins two blocks. Graph attributes hold ``n``.
+
+>>> from overcon_cli.model.loop import Loop
+>>> g = loop_graph(Loop.of(("S", 2), ("P", 3)))
+>>> sorted(d["joint"] for _, _, d in g.edges(data=True))
+[1, 2, 3, 4, 5]
+>>> is_isomorphic(g, loop_graph(Loop.of(("P", 3), ("S", 2))))
+True
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import networkx as nx
+from networkx.algorithms import isomorphism as iso
+
+from overcon_cli.model.loop import Block, Loop, joint_links, link_joints
+
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+
+__all__ = [
+    "automorphisms",
+    "graph_loop",
+    "is_isomorphic",
+    "joint_kinds",
+    "loop_graph",
+]
+
+_NODE_MATCH = iso.categorical_node_match(["role", "junction"], ["link", ""])
+_EDGE_MATCH = iso.categorical_edge_match("kind", None)
+
+
+def loop_graph(loop: Loop, attrs: Mapping[str, Any] | None = None) -> nx.Graph:
+    """The tagged graph of a single loop.
+
+    Parameters
+    ----------
+    loop : Loop
+        The loop.
+    attrs : mapping, optional
+        Extra graph attributes (id, mobility, conditions, ...).
+
+    Returns
+    -------
+    networkx.Graph
+        ``n`` nodes (links) and ``n`` edges (joints).
+    """
+    n = loop.n
+    g = nx.Graph(n=n, **dict(attrs or {}))
+    for link in range(1, n + 1):
+        j1, j2 = link_joints(link, n)
+        g.add_node(link, role=loop.link_role(link), junction=loop.link_junction(link), joints=[j1, j2])
+    for j in range(1, n + 1):
+        a, b = joint_links(j, n)
+        g.add_edge(a, b, joint=j, kind=loop.kinds[j - 1], block=loop.block_index[j - 1])
+    return g
+
+
+def graph_loop(g: nx.Graph) -> Loop:
+    """Rebuild the :class:`Loop` a graph of :func:`loop_graph` describes.
+
+    >>> lp = Loop.of(("P", 3), ("S", 4), ee_link=2, junction="none")
+    >>> graph_loop(loop_graph(lp)) == lp
+    True
+    """
+    edges = sorted(g.edges(data=True), key=lambda e: int(e[2]["joint"]))
+    groups: dict[int, list[int]] = {}
+    kinds: dict[int, str] = {}
+    for _, _, d in edges:
+        groups.setdefault(int(d["block"]), []).append(int(d["joint"]))
+        kinds[int(d["block"])] = str(d["kind"])
+    blocks = tuple(Block(kinds[b], tuple(js)) for b, js in sorted(groups.items()))
+    roles = {str(d.get("role")): int(v) for v, d in g.nodes(data=True)}
+    tags = {str(d.get("junction", "")) for _, d in g.nodes(data=True)} - {""}
+    return Loop(blocks, roles.get("ee"), tags.pop() if tags else "none", roles.get("ground"))
+
+
+def joint_kinds(g: nx.Graph) -> list[str]:
+    """Joint kinds in joint order."""
+    edges = sorted(g.edges(data=True), key=lambda e: int(e[2]["joint"]))
+    return [str(d["kind"]) for _, _, d in edges]
+
+
+def is_isomorphic(g1: nx.Graph, g2: nx.Graph) -> bool:
+    """Isomorphism of tagged chains: joint kinds, link roles and junction tags must match."""
+    return bool(nx.is_isomorphic(g1, g2, node_match=_NODE_MATCH, edge_match=_EDGE_MATCH))
+
+
+def automorphisms(g: nx.Graph) -> list[dict[int, int]]:
+    """All tag-preserving automorphisms (as link maps)."""
+    gm = iso.GraphMatcher(g, g, node_match=_NODE_MATCH, edge_match=_EDGE_MATCH)
+    return list(gm.isomorphisms_iter())

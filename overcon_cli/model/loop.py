@@ -1,0 +1,183 @@
+"""Blocks and single loops of revolute joints: the value objects every layer above builds on.
+
+A loop of ``n`` revolute joints numbered 1..n is made of contiguous *blocks*, runs of joints that
+share one axis condition (kind ``P`` parallel, ``S`` through one point, ``T`` skew-perpendicular,
+``L`` Bennett-type; Table 1). Link ``i`` is the rigid body between joints ``i`` and ``i + 1``
+(link ``n`` closes the loop to joint 1). A link that joins two blocks carries the loop's
+*junction* tag (the relation between the blocks); one link may be the end effector.
+
+The identity of a loop is its :meth:`Loop.canonical_form`: the least, over the 2n rotations and
+reflections of the loop, of the sequence of joint kinds and link tags. Two loops are the same
+architecture exactly when their canonical forms are equal (networkx isomorphism of
+:meth:`Loop.graph` decides the same; the tests use it as the cross-check).
+
+>>> a = Loop.of(("P", 3), ("S", 4), ee_link=1, junction="none")
+>>> b = Loop.of(("S", 4), ("P", 3), ee_link=6, junction="none")
+>>> a.canonical_form() == b.canonical_form()
+True
+>>> a.kinds
+('P', 'P', 'P', 'S', 'S', 'S', 'S')
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import networkx as nx
+
+    from overcon_cli.model.notation import Style
+
+__all__ = ["Block", "Loop", "joint_links", "link_joints"]
+
+
+def link_joints(link: int, n: int) -> tuple[int, int]:
+    """The two joints a link joins.
+
+    >>> link_joints(7, 7)
+    (7, 1)
+    """
+    return (link, link % n + 1)
+
+
+def joint_links(joint: int, n: int) -> tuple[int, int]:
+    """The two links a joint connects (the link before it and the link after it).
+
+    >>> joint_links(1, 7)
+    (7, 1)
+    """
+    return ((joint - 2) % n + 1, joint)
+
+
+@dataclass(frozen=True)
+class Block:
+    """A run of joints sharing one axis condition.
+
+    Parameters
+    ----------
+    kind : str
+        Axis-condition code (``P``, ``S``, ``T`` or ``L``).
+    joints : tuple of int
+        Joint numbers in loop order.
+    """
+
+    kind: str
+    joints: tuple[int, ...]
+
+    @property
+    def size(self) -> int:
+        """Number of joints."""
+        return len(self.joints)
+
+
+@dataclass(frozen=True)
+class Loop:
+    """A single loop of revolute joints made of contiguous blocks.
+
+    Parameters
+    ----------
+    blocks : tuple of Block
+        Blocks in loop order; their joints number the loop 1..n once each.
+    ee_link : int, optional
+        The end-effector link, if any.
+    junction : str
+        Tag of the links joining two blocks (the relation between the blocks).
+    ground_link : int, optional
+        The ground link, if chosen.
+    """
+
+    blocks: tuple[Block, ...]
+    ee_link: int | None = None
+    junction: str = "none"
+    ground_link: int | None = None
+
+    @classmethod
+    def of(cls, *spec: tuple[str, int], ee_link: int | None = None, junction: str = "none") -> Loop:
+        """Build a loop from ``(kind, size)`` pairs, numbering the joints from 1.
+
+        >>> Loop.of(("S", 3), ("P", 2)).blocks[1]
+        Block(kind='P', joints=(4, 5))
+        """
+        blocks, j = [], 1
+        for kind, size in spec:
+            blocks.append(Block(kind, tuple(range(j, j + size))))
+            j += size
+        return cls(tuple(blocks), ee_link=ee_link, junction=junction)
+
+    @property
+    def n(self) -> int:
+        """Number of joints (and of links)."""
+        return sum(b.size for b in self.blocks)
+
+    @cached_property
+    def kinds(self) -> tuple[str, ...]:
+        """Axis-condition code of each joint, in joint order."""
+        out = [""] * self.n
+        for b in self.blocks:
+            for j in b.joints:
+                out[j - 1] = b.kind
+        return tuple(out)
+
+    @cached_property
+    def block_index(self) -> tuple[int, ...]:
+        """Index of the block each joint belongs to, in joint order."""
+        out = [0] * self.n
+        for bi, b in enumerate(self.blocks):
+            for j in b.joints:
+                out[j - 1] = bi
+        return tuple(out)
+
+    def link_role(self, link: int) -> str:
+        """``ee``, ``ground`` or ``link``."""
+        return "ee" if link == self.ee_link else "ground" if link == self.ground_link else "link"
+
+    def link_junction(self, link: int) -> str:
+        """The junction tag of a link joining two blocks, else ``""``."""
+        j1, j2 = link_joints(link, self.n)
+        return self.junction if self.block_index[j1 - 1] != self.block_index[j2 - 1] else ""
+
+    def block_of(self, joint: int) -> Block:
+        """The block a joint belongs to."""
+        return self.blocks[self.block_index[joint - 1]]
+
+    def canonical_form(self) -> tuple[str, ...]:
+        """The least rotation or reflection of the loop's joint kinds and link tags.
+
+        The sequence alternates joint kind and the tag of the link after that joint
+        (``role/junction``); equal forms mean the same architecture.
+
+        >>> Loop.of(("P", 2), ("S", 3)).canonical_form()[:4]
+        ('P', 'link/', 'P', 'link/none')
+        """
+        n = self.n
+        seq: list[str] = []
+        for j in range(1, n + 1):
+            seq += [self.kinds[j - 1], f"{self.link_role(j)}/{self.link_junction(j)}"]
+        rev = seq[::-1]
+        rev = rev[1:] + rev[:1]  # start the reflection on a joint again
+        cands = [tuple(s[i:] + s[:i]) for s in (seq, rev) for i in range(0, 2 * n, 2)]
+        return min(cands)
+
+    def graph(self) -> nx.Graph:
+        """The tagged networkx graph of the loop (see :mod:`overcon_cli.model.chain`)."""
+        from overcon_cli.model.chain import loop_graph
+
+        return loop_graph(self)
+
+    def notation(self, style: Style) -> str:
+        """Structural-bonding notation in a style (see :mod:`overcon_cli.model.notation`)."""
+        from overcon_cli.model.notation import loop_notation
+
+        return loop_notation(self, style)
+
+    def conditions(self, style: Style, convention: str = "dh") -> tuple[str, ...]:
+        """Joint-numbered axis conditions (``convention`` ``dh`` or ``paper``)."""
+        from overcon_cli.model.notation import loop_conditions
+
+        return tuple(loop_conditions(self, style, convention))
+
+    def with_ground(self, ground_link: int | None) -> Loop:
+        """The same loop with a ground link chosen."""
+        return Loop(self.blocks, self.ee_link, self.junction, ground_link)

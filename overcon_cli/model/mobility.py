@@ -1,0 +1,169 @@
+"""Mobility formulas of the structural design procedure (Eqs. 27-34).
+
+>>> d = general_constraint(5)
+>>> d, group_joint_count(d, loops=1)
+(1, 5)
+>>> mobility(d, 1, [1] * 7)
+2
+>>> manipulator_mobility(ee_chain_mobility(3), 5)
+3
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from overcon_cli.model.errors import DomainError
+
+__all__ = [
+    "DesignStep",
+    "design",
+    "ee_chain_mobility",
+    "ee_chain_mobility_general",
+    "general_constraint",
+    "group_dof_sum",
+    "group_joint_count",
+    "manipulator_mobility",
+    "mobility",
+]
+
+
+def _check_lambda(lam: int) -> None:
+    if not 2 <= lam <= 6:
+        raise DomainError(f"lambda must be in 2..6, got {lam}")
+
+
+def _check_count(name: str, value: int) -> None:
+    if value < 0:
+        raise DomainError(f"{name} must be >= 0, got {value}")
+
+
+def general_constraint(lam: int) -> int:
+    """General constraint d = 6 - lambda (Eq. 27).
+
+    >>> general_constraint(6), general_constraint(2)
+    (0, 4)
+    >>> general_constraint(7)
+    Traceback (most recent call last):
+    ...
+    overcon_cli.model.errors.DomainError: lambda must be in 2..6, got 7
+    """
+    _check_lambda(lam)
+    return 6 - lam
+
+
+def mobility(d: int, loops: int, dofs: Sequence[int]) -> int:
+    """Structural mobility M = (d - 6) L + sum f_i (Eq. 28).
+
+    >>> mobility(1, 1, [1, 1, 1, 1, 1])
+    0
+    """
+    _check_count("loops", loops)
+    for f in dofs:
+        _check_count("joint DoF", f)
+    return (d - 6) * loops + sum(dofs)
+
+
+def group_dof_sum(d: int, loops: int) -> int:
+    """DoF sum of a structural group, sum f = (6 - d) L (Eq. 29).
+
+    >>> group_dof_sum(1, 2)
+    10
+    """
+    _check_count("loops", loops)
+    return (6 - d) * loops
+
+
+def group_joint_count(d: int, loops: int) -> int:
+    """Joint count of a structural group of 1-DoF joints, j = (6 - d) L (Eq. 30).
+
+    >>> group_joint_count(2, 1)
+    4
+    """
+    return group_dof_sum(d, loops)
+
+
+def ee_chain_mobility_general(
+    lam_e: int, single_dofs: Sequence[int], branch_loops: Sequence[tuple[int, int]] = ()
+) -> int:
+    """End-effector chain mobility Me = lambda_e + sum f_s + sum (f_L - lambda_L) (Eq. 31).
+
+    ``branch_loops`` holds (f_L, lambda_L) pairs.
+
+    >>> ee_chain_mobility_general(5, [1, 1], [(4, 3)])
+    8
+    """
+    _check_lambda(lam_e)
+    return lam_e + sum(single_dofs) + sum(f - lam for f, lam in branch_loops)
+
+
+def ee_chain_mobility(sum_f: int, lam_e: int = 5) -> int:
+    """Me = lambda_e + sum f_i for a chain without branch loops (Eq. 32 -> Eq. 34).
+
+    >>> [ee_chain_mobility(k) for k in range(6)]
+    [5, 6, 7, 8, 9, 10]
+    """
+    _check_lambda(lam_e)
+    _check_count("sum f", sum_f)
+    return lam_e + sum_f
+
+
+def manipulator_mobility(me: int, lam: int, q: int = 0, jp: int = 0) -> int:
+    """Manipulator mobility M = Me - lambda + q - j_p (Eq. 33).
+
+    >>> manipulator_mobility(10, 5)
+    5
+    """
+    _check_lambda(lam)
+    _check_count("q", q)
+    _check_count("j_p", jp)
+    return me - lam + q - jp
+
+
+@dataclass(frozen=True)
+class DesignStep:
+    """Result of the design procedure of Section 4 for given lambda and loop count."""
+
+    lam: int
+    loops: int
+    d: int
+    group_joints: int
+    mobility: int | None = None
+    ee_joints: int | None = None
+    me: int | None = None
+    bonding_mobility: int | None = None
+
+    def to_record(self) -> dict[str, int | None]:
+        """The quantities of the step, keyed as in the README's schema."""
+        return {
+            "lambda": self.lam,
+            "loops": self.loops,
+            "d": self.d,
+            "group_joints": self.group_joints,
+            "mobility": self.mobility,
+            "ee_joints": self.ee_joints,
+            "me": self.me,
+            "bonding_mobility": self.bonding_mobility,
+        }
+
+
+def design(
+    lam: int, loops: int, dofs: Sequence[int] | None = None, ee_joints: int | None = None
+) -> DesignStep:
+    """Run the Section 4 procedure: d (Eq. 27), j (Eq. 30), optionally M (Eq. 28) and Me, M (Eqs. 33-34).
+
+    >>> design(5, 1, ee_joints=3)
+    DesignStep(lam=5, loops=1, d=1, group_joints=5, mobility=None, ee_joints=3, me=8, bonding_mobility=3)
+    """
+    d = general_constraint(lam)
+    j = group_joint_count(d, loops)
+    m = mobility(d, loops, dofs) if dofs is not None else None
+    me = bm = None
+    if ee_joints is not None:
+        _check_count("end-effector joints", ee_joints)
+        me = ee_chain_mobility(ee_joints, lam)
+        if me > 2 * lam:
+            raise DomainError(f"Me = {me} exceeds 2 lambda = {2 * lam} (redundant motion)")
+        bm = manipulator_mobility(me, lam)
+    return DesignStep(lam, loops, d, j, m, ee_joints, me, bm)

@@ -1,0 +1,57 @@
+"""The import picture reads top-down: no module imports from a layer above its own.
+
+Layers, top to bottom: cli, output, design, data, kinematics, model. Only the command line imports
+click; only ``output/render.py`` and the command line import rich.
+"""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PKG = Path(__file__).resolve().parents[1] / "overcon_cli"
+LAYERS = ["model", "kinematics", "data", "design", "output", "cli"]
+
+
+def _imports(path: Path) -> set[str]:
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            out.add(node.module)
+    return out
+
+
+def _layer(module: str) -> str | None:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 and parts[0] == "overcon_cli" and parts[1] in LAYERS else None
+
+
+MODULES = sorted(p for p in PKG.rglob("*.py") if p.parent != PKG)
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PKG)))
+def test_no_import_from_a_higher_layer(path):
+    own = path.relative_to(PKG).parts[0]
+    for mod in _imports(path):
+        other = _layer(mod)
+        if other is not None:
+            assert LAYERS.index(other) <= LAYERS.index(own), f"{path.name} ({own}) imports {mod}"
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PKG)))
+def test_terminal_libraries_only_at_the_top(path):
+    rel = path.relative_to(PKG)
+    mods = {m.split(".")[0] for m in _imports(path)}
+    if "click" in mods:
+        assert rel.parts[0] == "cli", rel
+    if "rich" in mods:
+        assert rel.parts[0] == "cli" or rel.as_posix() == "output/render.py", rel
+
+
+def test_model_reads_no_files():
+    for path in (PKG / "model").rglob("*.py"):
+        mods = {m.split(".")[0] for m in _imports(path)}
+        assert not mods & {"yaml", "click", "rich", "json", "pathlib"}, path.name
