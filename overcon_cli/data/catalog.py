@@ -593,8 +593,9 @@ def _example(
     if m != expect:
         raise f.error(f"mobility {m} disagrees with Eq. 33 (Me - lambda = {expect})")
     n = sum(b.size for b in blocks)
-    if n != 5 + chains[chain].joints:
-        raise f.error(f"{n} joints, but group + chain give {5 + chains[chain].joints}")
+    want = sum(b.size for b in groups[group].blocks) + chains[chain].joints
+    if n != want:
+        raise f.error(f"{n} joints, but group + chain give {want}")
     conditions = f.get("conditions", list)
     return ExampleManipulator(
         f.id,

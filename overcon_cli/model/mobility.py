@@ -5,7 +5,7 @@
 (1, 5)
 >>> mobility(d, 1, [1] * 7)
 2
->>> manipulator_mobility(ee_chain_mobility(3), 5)
+>>> manipulator_mobility(ee_chain_mobility(3, 5), 5)
 3
 """
 
@@ -98,10 +98,10 @@ def ee_chain_mobility_general(
     return lam_e + sum(single_dofs) + sum(f - lam for f, lam in branch_loops)
 
 
-def ee_chain_mobility(sum_f: int, lam_e: int = 5) -> int:
+def ee_chain_mobility(sum_f: int, lam_e: int) -> int:
     """Me = lambda_e + sum f_i for a chain without branch loops (Eq. 32 -> Eq. 34).
 
-    >>> [ee_chain_mobility(k) for k in range(6)]
+    >>> [ee_chain_mobility(k, 5) for k in range(6)]
     [5, 6, 7, 8, 9, 10]
     """
     _check_lambda(lam_e)

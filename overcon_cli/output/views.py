@@ -98,7 +98,7 @@ def enumeration(
                     rows.append(
                         [
                             b.id,
-                            f"5.{b.group.number}",
+                            b.group.source.removeprefix("Table "),
                             b.notation("unicode"),
                             f"{b.ee_link[0]}-{b.ee_link[1]}",
                             "; ".join(b.conditions("unicode")),

@@ -91,7 +91,9 @@ def test_example_check_can_fail(cat, angular):
     assert _matches(wrong, angular.bondings) is None
 
 
-def test_linear_angular_counts(cat):
+def test_linear_angular_counts_snapshot(cat):
+    """Snapshot (no published table exists): the figures the rule gave when they were checked by
+    hand against the block sizes; a change of the rule must update them deliberately."""
     res = enumerate_bondings(cat, classes=["linear-angular"])
     assert {m: row["total"] for m, row in res.counts.items()} == {2: 30, 3: 50, 4: 80, 5: 70}
 

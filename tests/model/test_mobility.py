@@ -18,7 +18,7 @@ def test_structural_group_has_zero_mobility(lam, loops):
 
 @given(st.integers(0, 5))
 def test_eq33_and_eq28_agree(k):
-    me = mobility.ee_chain_mobility(k)
+    me = mobility.ee_chain_mobility(k, 5)
     assert mobility.manipulator_mobility(me, 5) == mobility.mobility(1, 1, [1] * (5 + k))
 
 
