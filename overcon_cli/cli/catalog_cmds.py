@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from overcon_cli.cli.options import common
+from overcon_cli.cli.options import REPORT, accepts, common
 from overcon_cli.cli.state import state
 
 __all__ = ["COMMANDS", "catalog_group"]
@@ -18,6 +18,7 @@ def catalog_group() -> None:
 
 @catalog_group.command("list")
 @common
+@accepts(*REPORT)
 def catalog_list() -> None:
     """List every catalog entry by kind."""
     from overcon_cli.output import views
@@ -29,6 +30,7 @@ def catalog_list() -> None:
 @catalog_group.command("show")
 @click.argument("entry_id")
 @common
+@accepts(*REPORT)
 def catalog_show(entry_id: str) -> None:
     """Show one catalog entry by its id."""
     from overcon_cli.output import views
@@ -42,11 +44,13 @@ def catalog_show(entry_id: str) -> None:
 
 @catalog_group.command("validate")
 @common
+@accepts(*REPORT)
 def catalog_validate() -> None:
     """Load and check the catalog; exit 0 when valid, 2 with the first problem otherwise."""
-    cat = state().catalog()
-    n = sum(len(v) for v in cat.raw.values())
-    click.echo(f"catalog {cat.root}: valid ({n} entries, digest {cat.digest})")
+    from overcon_cli.output import views
+
+    st = state()
+    st.emit(views.catalog_validation(st.catalog()))
 
 
 COMMANDS = [catalog_group]

@@ -5,7 +5,16 @@ from __future__ import annotations
 import click
 
 from overcon_cli.cli import options
-from overcon_cli.cli.options import EXAMPLE, GROUP, common, conditions_option, mobility_option
+from overcon_cli.cli.options import (
+    BATCH,
+    EXAMPLE,
+    GROUP,
+    REPORT,
+    accepts,
+    common,
+    conditions_option,
+    mobility_option,
+)
 from overcon_cli.cli.state import state
 
 __all__ = ["COMMANDS", "enumerate_cmd", "mobility_cmd", "verify_cmd"]
@@ -43,6 +52,7 @@ def _dofs(_: click.Context, __: click.Parameter, value: str | None) -> list[int]
     help="1-DoF joints of the end-effector chain (adds Me and M, Eqs. 33-34).",
 )
 @common
+@accepts(*REPORT)
 def mobility_cmd(lam: int, loops: int, dofs: list[int] | None, ee_joints: int | None) -> None:
     """The design procedure of Section 4: d (Eq. 27), j (Eq. 30), M (Eq. 28), Me and M (Eqs. 33-34)."""
     from overcon_cli.model import mobility
@@ -54,30 +64,50 @@ def mobility_cmd(lam: int, loops: int, dofs: list[int] | None, ee_joints: int | 
 @click.command("enumerate")
 @mobility_option
 @conditions_option
-@click.option("--compare-paper", is_flag=True, help="Exit 1 when a count differs from its published table.")
+@options.filters
+@click.option(
+    "--compare-paper",
+    is_flag=True,
+    help="Print the comparison with the published counts on stderr; exit 1 when one differs.",
+)
 @click.option("--ground", is_flag=True, help="Add the distinct ground-link choices with their two legs.")
 @common
-def enumerate_cmd(mob: str, conditions: str, compare_paper: bool, ground: bool) -> None:
+@accepts(*REPORT)
+def enumerate_cmd(
+    mob: str,
+    conditions: str,
+    group_no: str | None,
+    column: str | None,
+    id_glob: str | None,
+    compare_paper: bool,
+    ground: bool,
+) -> None:
     """List every structural bonding of the catalog's subspace with its joint-axis conditions.
 
     Exit 0, or 1 with --compare-paper when a computed count differs from the published one.
     """
-    from overcon_cli.design.compare import compare_with_paper
-    from overcon_cli.design.enumeration import enumerate_bondings
+    from overcon_cli.design.compare import compare_with_paper, published_classes
+    from overcon_cli.design.enumeration import enumerate_bondings, select
     from overcon_cli.output import views
 
     st = state()
     cat = st.catalog()
-    res = enumerate_bondings(cat, options.mobilities(mob), options.classes(conditions))
-    comps = compare_with_paper(cat, res)
+    classes = options.classes(conditions)
+    full = enumerate_bondings(cat, options.mobilities(mob), classes)
+    filtered = group_no is not None or column is not None or id_glob is not None
+    res = select(full, int(group_no) if group_no else None, column, id_glob) if filtered else full
+    comps = compare_with_paper(cat, full)
     grounds = {}
     if ground:
         from overcon_cli.design.legs import ground_choices
 
         grounds = {b.id: ground_choices(b) for b in res.bondings}
-    st.emit(views.enumeration(res, comps, grounds))
-    if compare_paper and any(not c.agrees for c in comps):
-        click.get_current_context().exit(1)
+    st.emit(views.enumeration(res, [] if filtered else comps, grounds))
+    if compare_paper:
+        for line in views.comparison_lines(comps, classes or tuple(cat.rule.tables), published_classes(cat)):
+            st.info(line, always=True)
+        if any(not c.agrees for c in comps):
+            click.get_current_context().exit(1)
 
 
 @click.command("verify")
@@ -94,6 +124,7 @@ def enumerate_cmd(mob: str, conditions: str, compare_paper: bool, ground: bool) 
 )
 @click.option("--group", "group", type=GROUP, default=None, help="Verify structural group N (M = 0) instead.")
 @common
+@accepts(*BATCH)
 def verify_cmd(
     mob: str, conditions: str, seed: int, trials: int, example: str | None, group: str | None
 ) -> None:

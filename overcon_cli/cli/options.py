@@ -6,6 +6,7 @@ checked against the catalog in use when the option is converted, not fixed in th
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 from typing import Any, TypeVar
 
@@ -26,7 +27,9 @@ __all__ = [
 
 F = TypeVar("F", bound=Callable[..., Any])
 
-FORMATS = ("table", "json", "csv")
+FORMATS = ("table", "json", "jsonl", "csv", "markdown", "latex", "junit", "github")
+REPORT = ("table", "json", "jsonl", "csv", "markdown", "latex")
+BATCH = (*REPORT, "junit", "github")
 
 
 def _set(attr: str) -> Callable[[click.Context, click.Parameter, Any], None]:
@@ -89,6 +92,26 @@ def common(f: F) -> F:
     return f
 
 
+def accepts(*formats: str) -> Callable[[F], F]:
+    """Refuse, before any work, an output format the command cannot write."""
+
+    def deco(f: F) -> F:
+        @functools.wraps(f)
+        def wrapper(*args: Any, **kwargs: Any) -> Any:
+            ctx = click.get_current_context()
+            fmt = state(ctx).fmt
+            if fmt not in formats:
+                raise click.UsageError(
+                    f"--format {fmt} is not available for '{ctx.command_path}' (choose from {', '.join(formats)})",
+                    ctx,
+                )
+            return f(*args, **kwargs)
+
+        return wrapper  # type: ignore[return-value]
+
+    return deco
+
+
 catalog_option = click.option(
     "--catalog",
     "catalog_path",
@@ -140,6 +163,7 @@ EXAMPLE = CatalogChoice(
     lambda cat: [e.number for e in cat.example_manipulators] + [e.id for e in cat.example_manipulators],
 )
 FAMILY = CatalogChoice("RRRS family", lambda cat: [f.id for f in cat.rrrs_families])
+COLUMN = CatalogChoice("table column", lambda cat: sorted({g.column for g in cat.structural_groups}))
 CLASS_CHOICES = ("angular", "linear-angular", "all")
 
 mobility_option = click.option(
@@ -158,6 +182,19 @@ conditions_option = click.option(
     show_default=True,
     help="Angular (Table 7) or linear-angular (Table 8) bondings, or all.",
 )
+
+
+def filters(f: F) -> F:
+    """``--group N``, ``--column X``, ``--id GLOB``: narrow a listing of bondings."""
+    f = click.option(
+        "--id", "id_glob", default=None, metavar="GLOB", help="Only bondings whose id matches GLOB."
+    )(f)
+    f = click.option(
+        "--column", "column", type=COLUMN, default=None, help="Only bondings of this table column."
+    )(f)
+    return click.option(
+        "--group", "group_no", type=GROUP, default=None, help="Only bondings of structural group N."
+    )(f)
 
 
 def mobilities(value: str) -> list[int] | None:

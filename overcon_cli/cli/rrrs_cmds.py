@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from overcon_cli.cli.options import FAMILY, common
+from overcon_cli.cli.options import BATCH, FAMILY, accepts, common
 from overcon_cli.cli.state import state
 
 __all__ = ["COMMANDS", "check_rrrs", "synth_rrrs"]
@@ -41,6 +41,7 @@ __all__ = ["COMMANDS", "check_rrrs", "synth_rrrs"]
     help="Plot residual and joint angles (needs matplotlib).",
 )
 @common
+@accepts(*BATCH)
 def check_rrrs(
     files: tuple[str, ...], samples: int, tol: float, table_out: str | None, plot_out: str | None
 ) -> None:
@@ -108,6 +109,7 @@ def _setting(_: click.Context, __: click.Parameter, values: tuple[str, ...]) -> 
 )
 @click.option("--name", default=None, help="Name written into the file.")
 @common
+@accepts(*("table", "json"))
 def synth_rrrs(family: str, settings: dict[str, float], output: str | None, name: str | None) -> None:
     """Write RRRS parameters that satisfy a Table 2 family's conditions (Eq. 26 for new-asymmetric)."""
     import yaml

@@ -36,23 +36,13 @@ class State:
 
     def emit(self, report: Report, fmt: str | None = None) -> None:
         """Write a report to stdout in the requested format."""
-        fmt = fmt or self.fmt
-        if fmt == "json":
-            from overcon_cli.output.formats import write_json
+        from overcon_cli.output.formats import write_report
 
-            write_json(report, sys.stdout)
-        elif fmt == "csv":
-            from overcon_cli.output.formats import write_csv
+        write_report(report, fmt or self.fmt, sys.stdout)
 
-            write_csv(report, sys.stdout)
-        else:
-            from overcon_cli.output.render import write_table
-
-            write_table(report, sys.stdout)
-
-    def info(self, message: str) -> None:
-        """A progress or log line on stderr (silent with ``--quiet``)."""
-        if not self.quiet:
+    def info(self, message: str, always: bool = False) -> None:
+        """A progress or log line on stderr (silent with ``--quiet`` unless ``always``)."""
+        if always or not self.quiet:
             from overcon_cli.model.errors import one_line
 
             click.echo(one_line(message, 2000), err=True)

@@ -32,7 +32,7 @@ if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog, EndEffectorChain, StructuralGroup
     from overcon_cli.model.notation import Style
 
-__all__ = ["Bonding", "Enumeration", "column_key", "enumerate_bondings"]
+__all__ = ["Bonding", "Enumeration", "column_key", "enumerate_bondings", "select"]
 
 REJECT_SIZE = "block size outside the rule's range"
 REJECT_DUPLICATE = "duplicate (same canonical loop)"
@@ -206,12 +206,38 @@ def enumerate_bondings(
     bondings = sorted(
         kept.values(), key=lambda x: (x.mobility, x.table, x.group.column, x.group.number, x.id)
     )
+    return Enumeration(tuple(bondings), _counts(bondings, ms), candidates, dict(rejected))
+
+
+def _counts(bondings: Sequence[Bonding], ms: Sequence[int]) -> dict[int, dict[str, int]]:
     mixed = len({b.table for b in bondings}) > 1
     counts: dict[int, dict[str, int]] = {}
     for m in ms:
         row = Counter(column_key(b, mixed) for b in bondings if b.mobility == m)
         counts[m] = dict(sorted(row.items())) | {"total": sum(row.values())}
-    return Enumeration(tuple(bondings), counts, candidates, dict(rejected))
+    return counts
+
+
+def select(
+    res: Enumeration, group: int | None = None, column: str | None = None, pattern: str | None = None
+) -> Enumeration:
+    """The bondings of ``res`` of one group number, one column, and/or ids matching a glob.
+
+    >>> from overcon_cli.data.catalog import load_catalog
+    >>> res = enumerate_bondings(load_catalog(), classes=["angular"])
+    >>> select(res, group=4, pattern="*-M2-*").total
+    3
+    """
+    from fnmatch import fnmatchcase
+
+    keep = tuple(
+        b
+        for b in res.bondings
+        if (group is None or b.group.number == group)
+        and (column is None or b.group.column == column)
+        and (pattern is None or fnmatchcase(b.id, pattern))
+    )
+    return Enumeration(keep, _counts(keep, list(res.counts)), res.candidates, res.rejected)
 
 
 def column_key(b: Bonding, mixed: bool) -> str:

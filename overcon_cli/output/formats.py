@@ -1,11 +1,16 @@
-"""Plain-text formats of a :class:`~overcon_cli.output.report.Report`: JSON and CSV.
+"""Plain-text formats of reports: JSON, JSON Lines, CSV, Markdown, LaTeX (booktabs).
 
 >>> import io
 >>> from overcon_cli.output.report import Column, Report, Table
->>> buf = io.StringIO()
->>> write_csv(Report({}, [Table("t", [Column("a"), Column("b")], [[1, "x,y"]])]), buf)
->>> buf.getvalue()
+>>> rep = Report({}, [Table("t", [Column("a"), Column("b")], [[1, "x,y"]])])
+>>> buf = io.StringIO(); write_csv(rep, buf); buf.getvalue()
 'a,b\\n1,"x,y"\\n'
+>>> buf = io.StringIO(); write_markdown(rep, buf); print(buf.getvalue().strip())
+**t**
+<BLANKLINE>
+| a | b |
+| --- | --- |
+| 1 | x,y |
 """
 
 from __future__ import annotations
@@ -14,14 +19,27 @@ import csv
 import json
 from typing import IO, TYPE_CHECKING, Any
 
-if TYPE_CHECKING:
-    from overcon_cli.output.report import Report
+from overcon_cli.output.latex import latex_cell, latex_text
 
-__all__ = ["dumps_json", "write_csv", "write_json"]
+if TYPE_CHECKING:
+    from overcon_cli.output.report import Report, Table
+
+__all__ = [
+    "REPORT_FORMATS",
+    "dumps_json",
+    "write_csv",
+    "write_json",
+    "write_jsonl",
+    "write_latex",
+    "write_markdown",
+    "write_report",
+]
+
+REPORT_FORMATS = ("table", "json", "jsonl", "csv", "markdown", "latex")
 
 
 def dumps_json(data: Any, indent: int | None = 2) -> str:
-    """JSON text of plain data (non-ASCII kept, keys in record order)."""
+    """JSON text of plain data (non-ASCII kept, no NaN or infinity)."""
     return json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False)
 
 
@@ -30,11 +48,83 @@ def write_json(report: Report, out: IO[str]) -> None:
     out.write(dumps_json(report.record) + "\n")
 
 
+def write_jsonl(report: Report, out: IO[str]) -> None:
+    """One JSON object per line: the report's items (every bonding, file or verdict)."""
+    items = report.items if report.items is not None else [report.record]
+    for item in items:
+        out.write(dumps_json(item, indent=None) + "\n")
+
+
 def write_csv(report: Report, out: IO[str]) -> None:
-    """The report's first table as CSV (header + rows); later tables follow after a blank line."""
+    """Each table as CSV (header + rows), tables separated by a blank line."""
     w = csv.writer(out, lineterminator="\n")
     for i, t in enumerate(report.tables):
         if i:
             out.write("\n")
         w.writerow([c.header for c in t.columns])
         w.writerows(t.cells())
+
+
+def _md(text: str) -> str:
+    return text.replace("\\", "\\\\").replace("|", "\\|").replace("\n", "<br>")
+
+
+def write_markdown(report: Report, out: IO[str]) -> None:
+    """Each table as a GitHub-flavoured Markdown table under its bold title."""
+    for t in report.tables:
+        out.write(f"**{_md(t.title)}**\n\n")
+        out.write("| " + " | ".join(_md(c.header) for c in t.columns) + " |\n")
+        out.write("| " + " | ".join("---:" if c.justify == "right" else "---" for c in t.columns) + " |\n")
+        for row in t.cells():
+            out.write("| " + " | ".join(_md(x) for x in row) + " |\n")
+        if t.caption:
+            out.write(f"\n{_md(t.caption)}\n")
+        out.write("\n")
+    for line in report.notes:
+        out.write(f"> {_md(line)}\n")
+
+
+def _latex_table(t: Table) -> str:
+    spec = "".join("r" if c.justify == "right" else "l" for c in t.columns)
+    lines = [
+        "\\begin{table}[ht]",
+        "\\centering",
+        f"\\caption{{{latex_text(t.title)}}}",
+        f"\\begin{{tabular}}{{{spec}}}",
+        "\\toprule",
+        " & ".join(latex_text(c.header) for c in t.columns) + " \\\\",
+        "\\midrule",
+    ]
+    for row in t.cells():
+        lines.append(" & ".join(latex_cell(x, c.kind) for x, c in zip(row, t.columns, strict=True)) + " \\\\")
+    lines += ["\\bottomrule", "\\end{tabular}"]
+    if t.caption:
+        lines.append(f"\\par\\smallskip{{\\footnotesize {latex_text(t.caption)}}}")
+    lines.append("\\end{table}")
+    return "\n".join(lines) + "\n"
+
+
+def write_latex(report: Report, out: IO[str]) -> None:
+    """Each table as a LaTeX ``table`` with booktabs rules (``\\usepackage{booktabs}``)."""
+    out.write("% overcon output; needs \\usepackage{booktabs}\n")
+    for t in report.tables:
+        out.write(_latex_table(t) + "\n")
+    for line in report.notes:
+        out.write(f"% {line}\n")
+
+
+def write_report(report: Report, fmt: str, out: IO[str]) -> None:
+    """Write a whole report in one of :data:`REPORT_FORMATS` (``table`` goes through rich)."""
+    if fmt == "table":
+        from overcon_cli.output.render import write_table
+
+        write_table(report, out)
+        return
+    writers = {
+        "json": write_json,
+        "jsonl": write_jsonl,
+        "csv": write_csv,
+        "markdown": write_markdown,
+        "latex": write_latex,
+    }
+    writers[fmt](report, out)

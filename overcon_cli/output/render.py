@@ -11,59 +11,76 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import IO, TYPE_CHECKING, Any
 
+from overcon_cli.output.layout import BORDER_END, BORDER_PER_COLUMN, fit_widths, wrap_cell
+
 if TYPE_CHECKING:
     from overcon_cli.output.report import Report
 
-__all__ = ["progress", "write_table"]
+__all__ = ["progress", "screen_width", "write_table"]
 
 
-_NBSP = "\u00a0"
-
-
-def _console(out: IO[str]) -> Any:
-    """A console that honours ``COLUMNS`` and a real terminal; a pipe gets the natural width."""
+def screen_width(out: IO[str]) -> int | None:
+    """Cells a table may use: ``COLUMNS``, else the terminal's width, else no limit (a pipe)."""
     import os
+    import shutil
 
+    cols = os.environ.get("COLUMNS", "")
+    if cols.isdigit() and int(cols) > 0:
+        return int(cols)
+    if hasattr(out, "isatty") and out.isatty():
+        return shutil.get_terminal_size().columns
+    return None
+
+
+def _console(out: IO[str], width: int | None = None) -> Any:
     from rich.console import Console
 
-    width = None
-    if not os.environ.get("COLUMNS") and not (hasattr(out, "isatty") and out.isatty()):
-        width = 10_000  # piped: never wrap for a width nobody has
-    con = Console(file=out, highlight=False, markup=False, emoji=False, width=width)
-    return con
-
-
-def _cell(text: str, wrap: str) -> Any:
-    """A rich Text cell; ``items`` cells may break only between ``"; "``-joined items."""
-    from rich.text import Text
-
-    if wrap == "items":
-        text = "; ".join(part.replace(" ", _NBSP) for part in text.split("; "))
-    return Text(text)
+    return Console(
+        file=out,
+        highlight=False,
+        markup=False,
+        emoji=False,
+        width=width or 80,
+        soft_wrap=False,
+        legacy_windows=False,
+    )
 
 
 def write_table(report: Report, out: IO[str]) -> None:
-    """Every table of the report as a rich table, then its notes."""
+    """Every table of the report as a rich table, then its notes (no token is ever split)."""
     from rich.table import Table as RichTable
     from rich.text import Text
 
-    con = _console(out)
+    screen = screen_width(out)
     for t in report.tables:
+        cells = t.cells()
+        widths = fit_widths(t.columns, cells, screen)
+        need = sum(widths) + BORDER_PER_COLUMN * len(widths) + BORDER_END
+        con = _console(out, max(screen or need, need))
         rt = RichTable(
-            title=Text(t.title), caption=Text(t.caption) if t.caption else None, header_style="bold"
+            header_style="bold",
+            expand=False,
         )
-        for c in t.columns:
+        for c, w in zip(t.columns, widths, strict=True):
             rt.add_column(
                 Text(c.header),
-                justify=c.justify,  # type: ignore[arg-type]
-                no_wrap=c.wrap == "never",
-                overflow="fold" if c.wrap != "never" else "ellipsis",
+                justify=c.justify,
+                width=w,
+                no_wrap=True,  # type: ignore[arg-type]
+                overflow="ignore",
             )
-        for row in t.cells():
-            rt.add_row(*(_cell(x, c.wrap) for x, c in zip(row, t.columns, strict=False)))
+        for row in cells:
+            rt.add_row(
+                *(Text(wrap_cell(x, c.wrap, w)) for x, c, w in zip(row, t.columns, widths, strict=True))
+            )
+        wide = _console(out, screen or 10_000)
+        wide.print(Text(t.title, style="bold"), crop=False)
         con.print(rt, crop=False)
+        if t.caption:
+            wide.print(Text(t.caption), crop=False)
+    con = _console(out, screen or 10_000)
     for line in report.notes:
-        con.print(Text(line))
+        con.print(Text(line), crop=False)
 
 
 class _Bar:

@@ -37,6 +37,7 @@ class Column:
     header: str
     justify: str = "left"
     wrap: str = "never"
+    kind: str = "text"  # "notation": the paper's bonding notation (LaTeX draws its overlines)
 
 
 @dataclass(frozen=True)
@@ -60,3 +61,4 @@ class Report:
     record: Any
     tables: Sequence[Table] = ()
     notes: Sequence[str] = field(default=())
+    items: Sequence[Any] | None = None  # one record per line for JSON Lines (default: the record)

@@ -45,6 +45,15 @@ def catalog_list(cat: Catalog) -> Report:
     return Report(dict(cat.raw), tables)
 
 
+def catalog_validation(cat: Catalog) -> Report:
+    """The catalog passed its checks: where it is, its size and digest."""
+    n = sum(len(v) for v in cat.raw.values())
+    rec = {"catalog": cat.root, "valid": True, "entries": n, "digest": cat.digest}
+    rows = [[cat.root, "valid", n, cat.digest]]
+    cols = [Column("catalog"), Column("status"), Column("entries", justify="right"), Column("digest")]
+    return Report(rec, [Table("Catalog validation", cols, rows)])
+
+
 def catalog_entry(kind: str, entry: Mapping[str, Any]) -> Report:
     """One catalog entry as key/value rows."""
     rows = [[k, _plain(v)] for k, v in entry.items()]
@@ -85,9 +94,9 @@ def enumeration(
     cols = [
         Column("id"),
         Column("group"),
-        Column("bonding"),
+        Column("bonding", kind="notation"),
         Column("ee link"),
-        Column("conditions", wrap="items"),
+        Column("conditions", wrap="items", kind="conditions"),
     ]
     tables = []
     for m in res.counts:
@@ -115,7 +124,20 @@ def enumeration(
         for c in comps
         if not c.agrees
     ]
-    return Report(record, tables, notes)
+    return Report(record, tables, notes, items=record["bondings"])
+
+
+def comparison_lines(comps: Sequence[Comparison], classes: Sequence[str], published: set[str]) -> list[str]:
+    """The ``--compare-paper`` lines: each published figure beside the computed one."""
+    out = [
+        f"Table {c.table} {c.what}: computed {c.computed}, published {c.published}"
+        + (" (agrees)" if c.agrees else " (DIFFERS)")
+        for c in comps
+    ]
+    for cls in classes:
+        if cls not in published:
+            out.append(f"{cls}: no published table to compare with (the source has none)")
+    return out
 
 
 def _counts(res: Enumeration, comps: Sequence[Comparison]) -> Table:
@@ -171,7 +193,7 @@ def check_rrrs(results: Sequence[CheckResult], samples: int, tol: float) -> Repo
         Column("families", wrap="items"),
     ]
     table = Table("RRRS loop closure", cols, rows, f"tolerance {tol:g} x link scale, {samples} samples")
-    return Report(records, [table])
+    return Report(records, [table], items=records)
 
 
 def verification(verdicts: Sequence[Verdict], seed: int, trials: int) -> Report:
@@ -206,4 +228,5 @@ def verification(verdicts: Sequence[Verdict], seed: int, trials: int) -> Report:
         rows,
         f"{ok}/{len(verdicts)} certified; seed {seed}, {trials} trial(s) each",
     )
-    return Report([v.to_record() for v in verdicts], [table])
+    records = [v.to_record() for v in verdicts]
+    return Report(records, [table], items=records)

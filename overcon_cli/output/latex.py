@@ -1,0 +1,106 @@
+"""LaTeX text: escaping, and the paper's notation with real overlines.
+
+The Unicode notation writes a parallel block as ``$̅$̅$̅`` (a combining overline on each joint);
+LaTeX gets ``\\overline{\\$\\$\\$}``, ``⊥`` becomes ``\\perp`` and the end-effector mark ``•``
+becomes ``\\bullet``.
+
+>>> latex_notation("$\\u0305\\u2022$\\u0305$\\u0305-($$$)")
+'$\\\\overline{\\\\$\\\\bullet\\\\$\\\\$}$-$(\\\\$\\\\$\\\\$)$'
+>>> latex_text("a_1 & 50%")
+'a\\\\_1 \\\\& 50\\\\%'
+"""
+
+from __future__ import annotations
+
+import re
+
+__all__ = ["latex_cell", "latex_conditions", "latex_notation", "latex_text"]
+
+_SYM = re.compile(r"(Sα|Cα|α|a|d)(\d+(?:,\d+)?)")
+_SYM_TEX = {"Sα": r"S\alpha", "Cα": r"C\alpha", "α": r"\alpha", "a": "a", "d": "d"}
+
+_SPECIAL = {
+    "\\": r"\textbackslash{}",
+    "&": r"\&",
+    "%": r"\%",
+    "$": r"\$",
+    "#": r"\#",
+    "_": r"\_",
+    "{": r"\{",
+    "}": r"\}",
+    "~": r"\textasciitilde{}",
+    "^": r"\textasciicircum{}",
+}
+_MATH = {"α": r"$\alpha$", "π": r"$\pi$", "⊥": r"$\perp$", "•": r"$\bullet$", "²": r"$^2$", "±": r"$\pm$"}
+_OVER = "\u0305"
+
+
+def latex_text(text: str) -> str:
+    """Escape LaTeX's special characters; Greek and a few symbols go to math mode."""
+    out = []
+    for ch in text:
+        if ch in _SPECIAL:
+            out.append(_SPECIAL[ch])
+        elif ch in _MATH:
+            out.append(_MATH[ch])
+        elif ch == _OVER:
+            continue
+        elif ord(ch) < 32:
+            out.append(" ")
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+def latex_notation(text: str) -> str:
+    """The Unicode bonding notation as LaTeX math, overlines over runs of parallel axes."""
+    out: list[str] = []
+    i = 0
+    while i < len(text):
+        if text[i] == "$" and text[i + 1 : i + 2] == _OVER:  # a run of parallel joints
+            run = []
+            while i < len(text) and (text[i] == "$" or text[i] in "•⊥"):
+                if text[i] == "$":
+                    if text[i + 1 : i + 2] != _OVER:
+                        break
+                    run.append(r"\$")
+                    i += 2
+                else:
+                    run.append(r"\bullet" if text[i] == "•" else r"\perp")
+                    i += 1
+            out.append("$\\overline{" + "".join(run) + "}$")
+            continue
+        if text[i] == "(":
+            j = text.find(")", i)
+            inner = text[i + 1 : j] if j > 0 else text[i + 1 :]
+            body = inner.replace("$", r"\$").replace("•", r"\bullet").replace("⊥", r"\perp")
+            out.append(f"$({body})$")
+            i = (j + 1) if j > 0 else len(text)
+            continue
+        ch = text[i]
+        out.append({"$": r"$\$$", "•": r"$\bullet$", "⊥": r"$\perp$", "{": r"\{", "}": r"\}"}.get(ch, ch))
+        i += 1
+    return "".join(out)
+
+
+def latex_conditions(text: str) -> str:
+    r"""Joint-numbered conditions (``α12 = α23 = 0; d2 = 0``) as inline math, one per item.
+
+    >>> print(latex_conditions("α12 = α23 = 0; a12/Sα12 = a23/Sα23"))
+    $\alpha_{12} = \alpha_{23} = 0$; $a_{12}/S\alpha_{12} = a_{23}/S\alpha_{23}$
+    """
+    items = []
+    for item in text.split("; "):
+        body = _SYM.sub(lambda m: f"{_SYM_TEX[m.group(1)]}_{{{m.group(2)}}}", item)
+        body = body.replace("π", r"\pi").replace("²", "^2").replace("±", r"\pm").replace("%", r"\%")
+        items.append(f"${body}$")
+    return "; ".join(items)
+
+
+def latex_cell(text: str, kind: str) -> str:
+    """A table cell: notation and conditions keep the paper's marks, the rest is escaped text."""
+    if kind == "notation":
+        return latex_notation(text)
+    if kind == "conditions" and text:
+        return latex_conditions(text)
+    return latex_text(text).replace("\n", " ")
