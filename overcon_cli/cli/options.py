@@ -102,7 +102,8 @@ def accepts(*formats: str) -> Callable[[F], F]:
             fmt = state(ctx).fmt
             if fmt not in formats:
                 raise click.UsageError(
-                    f"--format {fmt} is not available for '{ctx.command_path}' (choose from {', '.join(formats)})",
+                    f"--format {fmt} is not available for '{ctx.command_path}' "
+                    f"(choose from {', '.join(formats)})",
                     ctx,
                 )
             return f(*args, **kwargs)

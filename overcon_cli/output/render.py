@@ -64,9 +64,9 @@ def write_table(report: Report, out: IO[str]) -> None:
         for c, w in zip(t.columns, widths, strict=True):
             rt.add_column(
                 Text(c.header),
-                justify=c.justify,
+                justify=c.justify,  # type: ignore[arg-type]
                 width=w,
-                no_wrap=True,  # type: ignore[arg-type]
+                no_wrap=True,
                 overflow="ignore",
             )
         for row in cells:
