@@ -17,6 +17,7 @@ Block(kind='P', joints=(3, 4, 5))
 from __future__ import annotations
 
 import hashlib
+import math
 import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -453,8 +454,8 @@ def _styles(files: _Files, jcs: tuple[JointCondition, ...]) -> dict[str, Style]:
 def _loop_condition(f: _Entry, cls: str, kinds: frozenset[str]) -> LoopCondition:
     blocks = tuple(f.get("blocks", list, optional=True) or ())
     for k in blocks:
-        if k not in kinds:
-            raise f.error(f"unknown block kind {k!r}")
+        if not isinstance(k, str) or k not in kinds:
+            raise f.error(f"unknown block kind {str(k)[:20]!r}")
     return LoopCondition(f.id, f.get("number", int), f.get("name", str), cls, blocks, f.get("source", str))
 
 
@@ -464,8 +465,8 @@ def _blocks(f: _Entry, kinds: frozenset[str]) -> tuple[Block, ...]:
         if not isinstance(b, dict):
             raise f.error("each block must be a mapping with 'kind' and 'joints'")
         kind, joints = b.get("kind"), b.get("joints")
-        if kind not in kinds:
-            raise f.error(f"unknown block kind {kind!r} (known: {', '.join(sorted(kinds))})")
+        if not isinstance(kind, str) or kind not in kinds:
+            raise f.error(f"unknown block kind {str(kind)[:20]!r} (known: {', '.join(sorted(kinds))})")
         if (
             not isinstance(joints, list)
             or not 0 < len(joints) <= 64
@@ -552,10 +553,32 @@ def _family_conditions(f: _Entry, key: str) -> tuple[FamilyCondition, ...]:
         if not isinstance(dim, int) or isinstance(dim, bool) or not 0 <= dim <= 4:
             raise f.error(f"condition {c['expr']!r}: 'dim' must be an integer 0..4")
         try:
-            out.append(FamilyCondition(Formula.parse(c["expr"], frozenset(SYMBOLS)), dim))
+            formula = Formula.parse(c["expr"], frozenset(SYMBOLS))
         except ValueError as exc:
-            raise f.error(f"condition {c['expr']!r}: {exc}") from None
+            raise f.error(f"condition {c['expr'][:60]!r}: {exc}") from None
+        for probe in _PROBES:
+            try:
+                ok = math.isfinite(formula.value(probe))
+            except (ArithmeticError, ValueError):
+                ok = False
+            if not ok:
+                raise f.error(f"condition {c['expr'][:60]!r} cannot be evaluated at probe values")
+        out.append(FamilyCondition(formula, dim))
     return tuple(out)
+
+
+def _probe(seed: int) -> dict[str, float]:
+    """Values of every family symbol at a plain, non-degenerate linkage (for validation)."""
+    import random
+
+    rnd = random.Random(seed)
+    vals = {k: rnd.uniform(0.3, 2.0) for k in SYMBOLS}
+    a24, a46 = rnd.uniform(0.2, 1.4), rnd.uniform(0.2, 1.4)
+    vals.update(S24=math.sin(a24), C24=math.cos(a24), S46=math.sin(a46), C46=math.cos(a46))
+    return vals
+
+
+_PROBES = tuple(_probe(s) for s in range(3))
 
 
 def _family(f: _Entry) -> RRRSFamily:

@@ -1,25 +1,101 @@
-"""Safe arithmetic formulas of the catalog ("lhs = rhs"), compiled once and evaluated on numbers.
+"""Arithmetic formulas of the catalog (``lhs = rhs``), checked once and evaluated by a small
+tree walker (nothing is ever handed to ``eval``).
 
-Only numbers, the names a caller allows, ``+ - * / **``, unary minus and the functions
-``sqrt sin cos tan abs`` are accepted.
+Only numbers, the names a caller allows, ``+ - * /``, powers with a small constant integer
+exponent, unary signs and the one-argument functions ``sqrt sin cos tan abs`` are accepted; a
+formula is at most :data:`MAX_CHARS` characters and :data:`MAX_NODES` syntax nodes.
 
 >>> f = Formula.parse("R*a24 = a46*a68", {"R", "a24", "a46", "a68"})
 >>> f.residual({"R": 2.0, "a24": 1.0, "a46": 1.0, "a68": 2.0})
 0.0
+>>> Formula.parse("a = b", {"a"})
+Traceback (most recent call last):
+...
+ValueError: unknown name 'b'
+>>> Formula.parse("a**a = 0", {"a"})
+Traceback (most recent call last):
+...
+ValueError: a power needs a constant integer exponent between -4 and 4
 """
 
 from __future__ import annotations
 
 import ast
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Any
 
-__all__ = ["Formula"]
+__all__ = ["MAX_CHARS", "MAX_NODES", "Formula"]
 
-_FUNCS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan, "abs": abs}
-_BINOPS = (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow)
+MAX_CHARS = 400
+MAX_NODES = 300
+MAX_CONSTANT = 1e6
+_FUNCS: dict[str, Callable[[float], float]] = {
+    "sqrt": math.sqrt,
+    "sin": math.sin,
+    "cos": math.cos,
+    "tan": math.tan,
+    "abs": abs,
+}
+_BIN: dict[type[ast.operator], Callable[[float, float], float]] = {
+    ast.Add: lambda a, b: a + b,
+    ast.Sub: lambda a, b: a - b,
+    ast.Mult: lambda a, b: a * b,
+    ast.Div: lambda a, b: a / b,
+    ast.Pow: lambda a, b: a**b,
+}
+
+
+def _check(tree: ast.Expression, allowed: frozenset[str]) -> frozenset[str]:
+    names: set[str] = set()
+    nodes = list(ast.walk(tree))
+    if len(nodes) > MAX_NODES:
+        raise ValueError(f"formula too long ({len(nodes)} syntax nodes, at most {MAX_NODES})")
+    for node in nodes:
+        if isinstance(node, ast.Call):
+            fn = node.func
+            if not (isinstance(fn, ast.Name) and fn.id in _FUNCS):
+                raise ValueError("only sqrt, sin, cos, tan and abs may be called")
+            if len(node.args) != 1 or node.keywords:
+                raise ValueError(f"{fn.id} takes exactly one argument")
+        elif isinstance(node, ast.Name):
+            if node.id not in _FUNCS and node.id not in allowed:
+                raise ValueError(f"unknown name {node.id!r}")
+            if node.id not in _FUNCS:
+                names.add(node.id)
+        elif isinstance(node, ast.BinOp):
+            if type(node.op) not in _BIN:
+                raise ValueError(f"operator {type(node.op).__name__} not allowed")
+            if isinstance(node.op, ast.Pow):
+                e = node.right
+                if isinstance(e, ast.UnaryOp) and isinstance(e.op, ast.USub):
+                    e = e.operand
+                ok = isinstance(e, ast.Constant) and type(e.value) is int and abs(e.value) <= 4
+                if not ok:
+                    raise ValueError("a power needs a constant integer exponent between -4 and 4")
+        elif isinstance(node, ast.Constant):
+            v = node.value
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not abs(v) <= MAX_CONSTANT:
+                raise ValueError(f"only numeric constants up to {MAX_CONSTANT:g} are allowed")
+        elif isinstance(node, ast.UnaryOp):
+            if not isinstance(node.op, (ast.USub, ast.UAdd)):
+                raise ValueError(f"operator {type(node.op).__name__} not allowed")
+        elif not isinstance(node, (ast.Expression, ast.Load, ast.operator, ast.unaryop)):
+            raise ValueError(f"{type(node).__name__} not allowed")
+    return frozenset(names)
+
+
+def _eval(node: ast.expr, env: Mapping[str, float]) -> float:
+    if isinstance(node, ast.BinOp):
+        return _BIN[type(node.op)](_eval(node.left, env), _eval(node.right, env))
+    if isinstance(node, ast.UnaryOp):
+        v = _eval(node.operand, env)
+        return -v if isinstance(node.op, ast.USub) else v
+    if isinstance(node, ast.Call):
+        return _FUNCS[node.func.id](_eval(node.args[0], env))  # type: ignore[attr-defined]
+    if isinstance(node, ast.Name):
+        return float(env[node.id])
+    return float(node.value)  # type: ignore[attr-defined]
 
 
 @dataclass(frozen=True)
@@ -28,58 +104,31 @@ class Formula:
 
     text: str
     names: frozenset[str]
-    _code: Any = field(repr=False, compare=False)
+    _tree: ast.expr = field(repr=False, compare=False)
 
     @classmethod
     def parse(cls, text: str, allowed: set[str] | frozenset[str]) -> Formula:
-        """Parse ``text``; raise ``ValueError`` naming the offending part.
-
-        >>> Formula.parse("a = b", {"a"})
-        Traceback (most recent call last):
-        ...
-        ValueError: unknown name 'b'
-        """
+        """Parse and check ``text``; raise ``ValueError`` naming the offending part."""
+        if len(text) > MAX_CHARS:
+            raise ValueError(f"formula longer than {MAX_CHARS} characters")
         if text.count("=") != 1:
             raise ValueError("a formula needs exactly one '='")
         lhs, rhs = text.split("=")
         try:
             tree = ast.parse(f"({lhs}) - ({rhs})", mode="eval")
-        except SyntaxError as exc:
-            raise ValueError(f"cannot parse {text!r}: {exc.msg}") from None
-        names: set[str] = set()
-        for node in ast.walk(tree):
-            if isinstance(node, ast.Name):
-                if node.id in _FUNCS:
-                    continue
-                if node.id not in allowed:
-                    raise ValueError(f"unknown name {node.id!r}")
-                names.add(node.id)
-            elif isinstance(node, ast.Call):
-                if not (isinstance(node.func, ast.Name) and node.func.id in _FUNCS):
-                    raise ValueError("only sqrt, sin, cos, tan and abs may be called")
-            elif isinstance(node, ast.BinOp) and not isinstance(node.op, _BINOPS):
-                raise ValueError(f"operator {type(node.op).__name__} not allowed")
-            elif isinstance(node, ast.Constant) and not isinstance(node.value, (int, float)):
-                raise ValueError("only numeric constants are allowed")
-            elif not isinstance(
-                node,
-                (
-                    ast.Expression,
-                    ast.BinOp,
-                    ast.UnaryOp,
-                    ast.USub,
-                    ast.UAdd,
-                    ast.Name,
-                    ast.Load,
-                    ast.Constant,
-                    ast.Call,
-                    *_BINOPS,
-                ),
-            ):
-                raise ValueError(f"{type(node).__name__} not allowed")
-        code = compile(tree, "<formula>", "eval")
-        return cls(text=text, names=frozenset(names), _code=code)
+        except (SyntaxError, RecursionError, MemoryError, ValueError):
+            raise ValueError("cannot parse the formula") from None
+        names = _check(tree, frozenset(allowed))
+        return cls(text=text, names=names, _tree=tree.body)
+
+    def value(self, values: Mapping[str, float]) -> float:
+        """``lhs - rhs`` at ``values``; raises ``ArithmeticError``/``ValueError`` off its domain."""
+        return _eval(self._tree, values)
 
     def residual(self, values: Mapping[str, float]) -> float:
-        """Return ``lhs - rhs`` evaluated at ``values``."""
-        return float(eval(self._code, {"__builtins__": {}, **_FUNCS}, dict(values)))
+        """``lhs - rhs`` at ``values``, or ``inf`` where the formula cannot be evaluated."""
+        try:
+            v = self.value(values)
+        except (ArithmeticError, ValueError):
+            return math.inf
+        return v if math.isfinite(v) else math.inf

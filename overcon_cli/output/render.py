@@ -84,26 +84,46 @@ def write_table(report: Report, out: IO[str]) -> None:
 
 
 class _Bar:
-    def __init__(self, prog: Any, task: Any) -> None:
-        self.prog, self.task = prog, task
+    """Counts progress; the rich display starts only once the run has taken ``delay`` seconds."""
 
-    def advance(self) -> None:
-        self.prog.advance(self.task)
+    def __init__(self, total: int | None, label: str, enabled: bool, delay: float) -> None:
+        import time
+
+        self.total, self.label, self.enabled, self.delay = total, label, enabled, delay
+        self.start, self.done = time.monotonic(), 0
+        self.prog: Any = None
+        self.task: Any = None
+
+    def advance(self, n: int = 1) -> None:
+        import time
+
+        self.done += n
+        if self.prog is None and self.enabled and time.monotonic() - self.start >= self.delay:
+            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+            self.prog = Progress(
+                TextColumn(self.label),
+                BarColumn(),
+                MofNCompleteColumn(),
+                TimeElapsedColumn(),
+                console=_console(sys.stderr),
+                transient=True,
+            )
+            self.prog.start()
+            self.task = self.prog.add_task(self.label, total=self.total, completed=self.done)
+        elif self.prog is not None:
+            self.prog.update(self.task, completed=self.done)
+
+    def stop(self) -> None:
+        if self.prog is not None:
+            self.prog.stop()
 
 
 @contextmanager
-def progress(total: int, label: str) -> Iterator[_Bar]:
-    """A progress bar on stderr, shown only when stderr is a terminal."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-    prog = Progress(
-        TextColumn(label),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        console=_console(sys.stderr),
-        transient=True,
-        disable=not sys.stderr.isatty(),
-    )
-    with prog:
-        yield _Bar(prog, prog.add_task(label, total=total))
+def progress(total: int | None, label: str, delay: float = 1.0) -> Iterator[_Bar]:
+    """A progress bar on stderr: only on a terminal, and only for runs longer than ``delay`` s."""
+    bar = _Bar(total, label, sys.stderr.isatty(), delay)
+    try:
+        yield bar
+    finally:
+        bar.stop()
