@@ -1,4 +1,10 @@
-"""Kinematic-chain graphs written and read with networkx's own formats.
+"""Kinematic-chain graphs written and read with networkx's own formats (GraphML, GML, JSON),
+and as Graphviz DOT.
+
+Links are nodes, joints are edges carrying ``joint`` (its number), ``kind`` (P, S, T, L, or R and
+SPH for an RRRS linkage's hinges and ball) and ``block``; nodes carry ``role`` (ee, ground, link)
+and ``junction``; graph attributes carry the id, mobility, ee link and conditions. Values that
+are lists become ``"; "``-joined strings, since GraphML and GML hold only scalars.
 
 >>> from overcon_cli.model.chain import is_isomorphic, loop_graph
 >>> from overcon_cli.model.loop import Loop
@@ -10,19 +16,104 @@ True
 from __future__ import annotations
 
 import json
+from pathlib import Path
 from typing import Any
 
 import networkx as nx
 
-__all__ = ["from_json", "to_json"]
+from overcon_cli.model.errors import OutputError
+
+__all__ = ["GRAPH_FORMATS", "from_json", "read_graph", "scalar_graph", "to_dot", "to_json", "write_graph"]
+
+GRAPH_FORMATS = ("graphml", "gml", "json", "dot")
 
 
 def to_json(g: nx.Graph) -> str:
     """Serialise with networkx's ``node_link_data`` (keys sorted, stable)."""
-    return json.dumps(nx.node_link_data(g, edges="edges"), sort_keys=True)
+    return json.dumps(nx.node_link_data(g, edges="edges"), sort_keys=True, ensure_ascii=False)
 
 
 def from_json(text: str | dict[str, Any]) -> nx.Graph:
     """Inverse of :func:`to_json`."""
     data = json.loads(text) if isinstance(text, str) else text
     return nx.node_link_graph(data, edges="edges" if "edges" in data else "links")
+
+
+def _scalar(v: Any) -> Any:
+    if isinstance(v, (list, tuple)):
+        return "; ".join(str(x) for x in v)
+    if v is None:
+        return ""
+    return v
+
+
+def scalar_graph(g: nx.Graph) -> nx.Graph:
+    """A copy whose graph, node and edge attributes are all scalars (for GraphML and GML)."""
+    h = nx.Graph()
+    h.graph.update({k: _scalar(v) for k, v in g.graph.items()})
+    for n, d in g.nodes(data=True):
+        h.add_node(n, **{k: _scalar(v) for k, v in d.items()})
+    for a, b, d in g.edges(data=True):
+        h.add_edge(a, b, **{k: _scalar(v) for k, v in d.items()})
+    return h
+
+
+def _dot_quote(v: Any) -> str:
+    s = str(v).replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+    return f'"{s}"'
+
+
+def to_dot(g: nx.Graph) -> str:
+    """Graphviz DOT text (networkx's DOT writer needs pydot; this one needs nothing).
+
+    >>> from overcon_cli.model.chain import loop_graph
+    >>> from overcon_cli.model.loop import Loop
+    >>> print(to_dot(loop_graph(Loop.of(("P", 3), ("S", 3)))).splitlines()[0])
+    graph "loop" {
+    """
+    name = g.graph.get("id", "loop")
+    lines = [f"graph {_dot_quote(name)} {{"]
+    for k, v in g.graph.items():
+        lines.append(f"  {_dot_quote(k)}={_dot_quote(_scalar(v))};")
+    for n, d in g.nodes(data=True):
+        attrs = {k: _scalar(v) for k, v in d.items()}
+        attrs.setdefault("label", f"link {n}")
+        if d.get("role") == "ee":
+            attrs.update(style="filled", fillcolor="orange")
+        elif d.get("role") == "ground":
+            attrs.update(style="filled", fillcolor="gray80")
+        lines.append(f"  {n} [" + ", ".join(f"{k}={_dot_quote(v)}" for k, v in attrs.items()) + "];")
+    for a, b, d in g.edges(data=True):
+        attrs = {k: _scalar(v) for k, v in d.items()}
+        attrs.setdefault("label", f"{d.get('joint', '')} {d.get('kind', '')}".strip())
+        lines.append(f"  {a} -- {b} [" + ", ".join(f"{k}={_dot_quote(v)}" for k, v in attrs.items()) + "];")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def write_graph(g: nx.Graph, fmt: str, path: str | Path) -> None:
+    """Write ``g`` as ``graphml``, ``gml``, ``json`` or ``dot``; a write failure is an OutputError."""
+    try:
+        if fmt == "graphml":
+            nx.write_graphml(scalar_graph(g), str(path))
+        elif fmt == "gml":
+            nx.write_gml(scalar_graph(g), str(path))
+        elif fmt == "json":
+            Path(path).write_text(to_json(g) + "\n", encoding="utf-8")
+        elif fmt == "dot":
+            Path(path).write_text(to_dot(g), encoding="utf-8")
+        else:
+            raise OutputError(f"unknown graph format {fmt!r} (known: {', '.join(GRAPH_FORMATS)})")
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot write: {exc.strerror or exc}") from None
+
+
+def read_graph(fmt: str, path: str | Path) -> nx.Graph:
+    """Read a graph written by :func:`write_graph` (not DOT) back with networkx."""
+    if fmt == "graphml":
+        return nx.read_graphml(str(path), node_type=int)
+    if fmt == "gml":
+        return nx.read_gml(str(path), destringizer=int)
+    if fmt == "json":
+        return from_json(Path(path).read_text(encoding="utf-8"))
+    raise OutputError(f"cannot read {fmt!r} graphs back")
