@@ -1,0 +1,390 @@
+"""3D animations of a loop moving along its motion (matplotlib; GIF, self-contained HTML, MP4).
+
+Each frame is the loop's axes at one configuration.  Every joint axis is drawn as a short line
+through its joint site, every link as a segment between the sites of its two joints; the sites are
+the given points, except that joints sharing one point (an S block, a hinge triad) are moved along
+their axis by a fixed fraction of the model size (chosen at the first frame and kept, so the
+sites stay fixed in the links when the given points move with them).  The end-effector link is
+thick orange, the ground link thick dark grey; the view limits are fixed over the motion.
+
+Formats by extension: ``.gif`` (pillow writer), ``.html`` (one file, the frames embedded as
+base64 PNG by :meth:`matplotlib.animation.Animation.to_jshtml`: opens offline), ``.mp4`` (needs
+ffmpeg on PATH; otherwise :class:`RuntimeError` names the alternatives).
+"""
+
+from __future__ import annotations
+
+import html
+import re
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib import animation
+from numpy.typing import ArrayLike, NDArray
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+__all__ = ["animate_loop", "animate_rrrs", "draw_frame", "loop_sites"]
+
+FArray = NDArray[np.float64]
+Frame = tuple[ArrayLike, ArrayLike]
+EE_COLOUR = "#dd6b20"
+GROUND_COLOUR = "#2d3748"
+LINK_COLOUR = "#4a78b5"
+AXIS_COLOUR = "#718096"
+BALL_COLOUR = "#805ad5"
+SUFFIXES = (".gif", ".html", ".mp4")
+# to_jshtml links Font Awesome from a CDN for its button icons; replaced by unicode glyphs so the
+# page needs no network
+_ICONS = {
+    "fast-backward": "⏮",
+    "step-backward": "⏴",
+    "play": "▶",
+    "pause": "⏸",
+    "step-forward": "⏵",
+    "fast-forward": "⏭",
+    "minus": "−",
+    "plus": "+",
+}
+_ICON_CSS = (
+    "<style>.fa{font-style:normal;font-family:sans-serif}"
+    + "".join(f".fa-{k}:before{{content:'{v}'}}" for k, v in _ICONS.items())
+    + (".fa-flip-horizontal{display:inline-block;transform:scaleX(-1)}</style>")
+)
+_CDN_LINK = re.compile(r"<link[^>]*font-awesome[^>]*>", re.S)
+
+
+def _unit(v: FArray) -> FArray:
+    out: FArray = v / np.linalg.norm(v, axis=-1, keepdims=True)
+    return out
+
+
+def _size(p: FArray) -> float:
+    d = p[:, None, :] - p[None, :, :]
+    s = float(np.sqrt((d**2).sum(-1)).max())
+    return s if s > 1e-9 else 1.0
+
+
+def loop_sites(frames: Sequence[Frame], offset: float = 0.3) -> tuple[list[FArray], list[FArray], float]:
+    """Joint sites and unit directions per frame, and the model size (from the first frame).
+
+    Joints whose given points coincide at the first frame are moved ``offset * size`` along their
+    axis, toward the centroid of the first frame's points; the signed offset is kept for all
+    frames.
+    """
+    if not frames:
+        raise ValueError("no frames")
+    p0 = np.asarray(frames[0][0], dtype=float)
+    d0 = _unit(np.asarray(frames[0][1], dtype=float))
+    if p0.ndim != 2 or p0.shape[1] != 3 or d0.shape != p0.shape:
+        raise ValueError("each frame must be (points (n, 3), dirs (n, 3))")
+    size = _size(p0)
+    centre = p0.mean(axis=0)
+    shift = np.zeros(len(p0))
+    for i in range(len(p0)):
+        if (np.linalg.norm(p0 - p0[i], axis=1) < 1e-6 * size).sum() >= 2:
+            shift[i] = offset * size * (1.0 if np.dot(centre - p0[i], d0[i]) >= 0 else -1.0)
+    sites, dirs = [], []
+    for pts, ds in frames:
+        p = np.asarray(pts, dtype=float)
+        d = _unit(np.asarray(ds, dtype=float))
+        if p.shape != p0.shape or d.shape != p0.shape:
+            raise ValueError("all frames must have the same number of joints")
+        sites.append(p + shift[:, None] * d)
+        dirs.append(d)
+    return sites, dirs, size
+
+
+class _Scene:
+    """Artists for one loop drawn on a 3D axes; ``update(k)`` moves them to frame k."""
+
+    def __init__(
+        self,
+        ax: Axes,
+        sites: list[FArray],
+        dirs: list[FArray | None],
+        size: float,
+        ee_link: int | None,
+        ground_link: int | None,
+        ball: set[int],
+        labels: bool,
+        given: list[FArray] | None = None,
+    ) -> None:
+        self.sites, self.dirs, self.size = sites, dirs, size
+        self.given = given
+        n = len(sites[0])
+        self.n = n
+        self.half = 0.16 * size
+        self.links: list[Any] = []
+        for link in range(1, n + 1):
+            if link == ee_link:
+                kw: dict[str, Any] = {"color": EE_COLOUR, "lw": 5.0, "zorder": 5}
+            elif link == ground_link:
+                kw = {"color": GROUND_COLOUR, "lw": 7.0, "zorder": 4}
+            else:
+                kw = {"color": LINK_COLOUR, "lw": 2.6, "zorder": 3}
+            (ln,) = ax.plot([], [], [], solid_capstyle="round", **kw)
+            self.links.append(ln)
+        self.axes: list[Any] = []
+        for j in range(n):
+            if j + 1 in ball:
+                (ln,) = ax.plot([], [], [], "o", ms=13, color=BALL_COLOUR, mec="k", zorder=6)
+            else:
+                (ln,) = ax.plot([], [], [], color=AXIS_COLOUR, lw=1.6, ls="-", zorder=2)
+            self.axes.append(ln)
+        self.pins: Any = ax.plot([], [], [], "o", ms=5, color="k", zorder=7)[0]
+        ax3: Any = ax
+        self.texts: list[Any] = [
+            ax3.text(0, 0, 0, str(j + 1), fontsize=9, color="#1a202c") if labels else None for j in range(n)
+        ]
+        self.ball = ball
+
+    def update(self, k: int) -> list[Any]:
+        s, d = self.sites[k], self.dirs[k]
+        n = self.n
+        for link in range(1, n + 1):
+            a, b = s[link - 1], s[link % n]
+            self.links[link - 1].set_data_3d([a[0], b[0]], [a[1], b[1]], [a[2], b[2]])
+        for j in range(n):
+            tip = s[j]
+            if j + 1 in self.ball or d is None:
+                self.axes[j].set_data_3d([s[j, 0]], [s[j, 1]], [s[j, 2]])
+            else:
+                u = d[j] * self.half
+                a, b = s[j] - u, s[j] + u
+                if self.given is not None:
+                    g = self.given[k][j]
+                    v = s[j] - g
+                    if np.linalg.norm(v) > 1e-9 * self.size:  # shifted: reach the common point
+                        a, b = g - 0.15 * v, s[j] + self.half * v / np.linalg.norm(v)
+                self.axes[j].set_data_3d([a[0], b[0]], [a[1], b[1]], [a[2], b[2]])
+                tip = b
+            t = self.texts[j]
+            if t is not None:
+                q = tip + 0.15 * (tip - s[j]) + 0.03 * self.size
+                t.set_position((q[0], q[1]))
+                t.set_3d_properties(q[2], None)
+        hinge = [j for j in range(n) if j + 1 not in self.ball]
+        self.pins.set_data_3d(s[hinge, 0], s[hinge, 1], s[hinge, 2])
+        return [*self.links, *self.axes, self.pins]
+
+
+def _figure(
+    sites: list[FArray], dirs: list[FArray | None], size: float, title: str, elev: float, azim: float
+) -> tuple[Figure, Axes]:
+    fig = plt.figure(figsize=(6.4, 6.0))
+    ax = fig.add_subplot(projection="3d")
+    allp = [np.vstack(sites)]
+    half = 0.16 * size
+    for s, d in zip(sites, dirs, strict=False):
+        if d is not None:
+            allp += [s + half * d, s - half * d]
+    P = np.vstack(allp)
+    lo, hi = P.min(axis=0), P.max(axis=0)
+    c, r = 0.5 * (lo + hi), 0.5 * float((hi - lo).max()) * 1.05
+    ax.set_xlim(c[0] - r, c[0] + r)
+    ax.set_ylim(c[1] - r, c[1] + r)
+    ax.set_zlim(c[2] - r, c[2] + r)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    ax.tick_params(labelsize=7)
+    for pane in (ax.xaxis, ax.yaxis, ax.zaxis):
+        pane.set_pane_color((0.97, 0.97, 0.98, 1.0))
+    ax.set_title(title, fontsize=12)
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.93)
+    return fig, ax
+
+
+def _legend(ax: Axes, ee: bool, ground: bool, ball: bool) -> None:
+    from matplotlib.lines import Line2D
+
+    h = [
+        Line2D([], [], color=LINK_COLOUR, lw=2.6, label="link"),
+        Line2D([], [], color=AXIS_COLOUR, lw=1.6, label="joint axis"),
+    ]
+    if ee:
+        h.append(Line2D([], [], color=EE_COLOUR, lw=5, label="end effector"))
+    if ground:
+        h.append(Line2D([], [], color=GROUND_COLOUR, lw=5, label="ground"))
+    if ball:
+        h.append(
+            Line2D([], [], marker="o", ls="", ms=10, color=BALL_COLOUR, mec="k", label="spherical joint")
+        )
+    ax.legend(handles=h, loc="upper left", fontsize=8, frameon=False)
+
+
+def _save(fig: Figure, scene: _Scene, nframes: int, path: Path, fps: int, title: str) -> Path:
+    suffix = path.suffix.lower()
+    if suffix not in SUFFIXES:
+        plt.close(fig)
+        raise ValueError(f"unsupported animation format {path.suffix!r}: use .gif, .html or .mp4")
+    if suffix == ".mp4" and not animation.writers.is_available("ffmpeg"):
+        plt.close(fig)
+        raise RuntimeError("writing .mp4 needs ffmpeg on PATH (not found); write .gif or .html instead")
+    anim = animation.FuncAnimation(fig, scene.update, frames=nframes, interval=1000 / fps, blit=False)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        if suffix == ".gif":
+            anim.save(str(path), writer=animation.PillowWriter(fps=fps), dpi=80)
+        elif suffix == ".mp4":
+            anim.save(str(path), writer=animation.FFMpegWriter(fps=fps), dpi=100)
+        else:
+            fig.set_dpi(72)
+            with matplotlib.rc_context({"animation.embed_limit": 200.0}):
+                body = anim.to_jshtml(fps=fps, embed_frames=True, default_mode="loop")
+            body = _CDN_LINK.sub(_ICON_CSS, body)
+            doc = (
+                '<!DOCTYPE html>\n<html><head><meta charset="utf-8">'
+                f"<title>{html.escape(title)}</title></head>\n<body>\n{body}\n</body></html>\n"
+            )
+            path.write_text(doc, encoding="utf-8")
+    finally:
+        plt.close(fig)
+    return path
+
+
+def _loop_scene(
+    frames: Sequence[Frame],
+    ee_link: int | None,
+    ground_link: int | None,
+    title: str,
+    elev: float,
+    azim: float,
+    labels: bool,
+) -> tuple[Figure, _Scene]:
+    sites, dirs, size = loop_sites(frames)
+    n = len(sites[0])
+    for nm, v in (("ee_link", ee_link), ("ground_link", ground_link)):
+        if v is not None and not 1 <= v <= n:
+            raise ValueError(f"{nm} must be in 1..{n}")
+    fig, ax = _figure(sites, list(dirs), size, title, elev, azim)
+    given = [np.asarray(f[0], dtype=float) for f in frames]
+    scene = _Scene(ax, sites, list(dirs), size, ee_link, ground_link, set(), labels, given)
+    _legend(ax, ee_link is not None, ground_link is not None, False)
+    return fig, scene
+
+
+def animate_loop(
+    frames: Sequence[Frame],
+    ee_link: int,
+    path: str | Path,
+    title: str = "",
+    *,
+    ground_link: int | None = None,
+    fps: int = 15,
+    elev: float = 22.0,
+    azim: float = -60.0,
+    labels: bool = True,
+) -> Path:
+    """Animate a loop of revolute joints along a motion.
+
+    Parameters
+    ----------
+    frames : sequence of (points, dirs)
+        The axes (``(n, 3)`` points and directions) at each configuration, joints in loop order.
+    ee_link : int
+        End-effector link (link i joins joints i and i + 1), drawn thick orange.
+    path : str or Path
+        ``.gif``, ``.html`` (self-contained) or ``.mp4`` (needs ffmpeg).
+    title : str
+        Figure title.
+    ground_link : int, optional
+        Drawn thick dark grey.
+    fps : int
+        Frames per second.
+    elev, azim : float
+        Fixed 3D view.
+    labels : bool
+        Write the joint numbers next to the axes.
+
+    Returns
+    -------
+    Path
+        The written file.
+    """
+    fig, scene = _loop_scene(frames, ee_link, ground_link, title, elev, azim, labels)
+    return _save(fig, scene, len(frames), Path(path), fps, title)
+
+
+def draw_frame(
+    frames: Sequence[Frame],
+    ee_link: int | None,
+    path: str | Path,
+    index: int = 0,
+    title: str = "",
+    *,
+    ground_link: int | None = None,
+    elev: float = 22.0,
+    azim: float = -60.0,
+    labels: bool = True,
+) -> Path:
+    """One frame of :func:`animate_loop` as a still picture (same view limits; PNG/SVG/PDF)."""
+    fig, scene = _loop_scene(frames, ee_link, ground_link, title, elev, azim, labels)
+    scene.update(index)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def _rrrs_frames(frames: Sequence[tuple[ArrayLike, ArrayLike, ArrayLike]]) -> list[Frame]:
+    out: list[Frame] = []
+    for hp, hd, c in frames:
+        hp, hd = np.asarray(hp, dtype=float), np.asarray(hd, dtype=float)
+        c = np.asarray(c, dtype=float).reshape(1, 3)
+        if hp.shape != (3, 3) or hd.shape != (3, 3):
+            raise ValueError("each RRRS frame is (hinge_points (3, 3), hinge_dirs (3, 3), centre)")
+        v = hp[0] - c[0]
+        v = v if np.linalg.norm(v) > 1e-12 else np.array([0.0, 0.0, 1.0])
+        out.append((np.vstack([hp, c]), np.vstack([hd, v[None, :]])))
+    return out
+
+
+def animate_rrrs(
+    frames: Sequence[tuple[ArrayLike, ArrayLike, ArrayLike]],
+    path: str | Path,
+    title: str = "",
+    *,
+    fps: int = 15,
+    elev: float = 22.0,
+    azim: float = -60.0,
+    still: str | Path | None = None,
+    still_index: int = 0,
+) -> Path:
+    """Animate an RRRS linkage: frames of (hinge_points (3, 3), hinge_dirs (3, 3), ball_centre).
+
+    The loop is hinge 1, 2, 3, ball; the ground link (ball to hinge 1) is dark grey, the ball a
+    purple dot.  ``still`` also writes frame ``still_index`` as a picture.
+    """
+    lf = _rrrs_frames(frames)
+
+    def build() -> tuple[Figure, _Scene]:
+        sites, dirs, size = loop_sites(lf)
+        for s, f in zip(sites, lf, strict=False):  # the ball is drawn at its centre
+            s[3] = np.asarray(f[0])[3]
+        fig, ax = _figure(sites, [d.copy() for d in dirs], size, title, elev, azim)
+        given = [np.asarray(f[0], dtype=float) for f in lf]
+        scene = _Scene(ax, sites, list(dirs), size, None, 4, {4}, True, given)
+        _legend(ax, False, True, True)
+        return fig, scene
+
+    if still is not None:
+        fig, scene = build()
+        scene.update(still_index)
+        Path(still).parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(still, dpi=100)
+        plt.close(fig)
+    fig, scene = build()
+    return _save(fig, scene, len(lf), Path(path), fps, title)

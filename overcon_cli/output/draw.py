@@ -1,0 +1,385 @@
+"""Architecture picture of a single loop: a ring of joints with its blocks boxed and marked.
+
+Joints 1..n sit clockwise on a circle from the top; link ``i`` is the arc from joint ``i`` to joint
+``i + 1``.  Each block of joints is boxed by an arc band tinted by kind and marked in the paper's
+spirit: an overline for parallel axes (P), parentheses for axes through one point (S), a ``⊥``
+between consecutive skew-perpendicular axes (T) and braces with a ``B`` for Bennett-type blocks
+(L).  The end-effector link is drawn thick orange; with a ground link it is hatched and the two
+legs (ground to end effector, both ways round) are coloured, their first joints (the motors)
+filled red.  The notation string and ``n``/``M`` are written in the middle.
+
+Uses matplotlib with the Agg backend; the format follows the file extension (.png, .svg, .pdf).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import itertools
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, Patch, Polygon, Wedge
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from numpy.typing import NDArray
+
+__all__ = ["KIND_NAMES", "draw_architecture", "notation_text"]
+
+Blocks = Sequence[tuple[str, Sequence[int]]]
+
+KIND_NAMES = {
+    "P": "parallel axes",
+    "S": "axes through one point",
+    "T": "skew-perpendicular axes",
+    "L": "Bennett-type (arbitrary)",
+}
+KIND_FILL = {"P": "#fbe3b8", "S": "#e2d8f3", "T": "#cdeee2", "L": "#f7d3d3"}
+KIND_EDGE = {"P": "#b7791f", "S": "#6b46c1", "T": "#2c7a7b", "L": "#c53030"}
+LEG_COLOURS = ("#2b6cb0", "#2f855a")
+EE_COLOUR = "#dd6b20"
+MOTOR_COLOUR = "#c53030"
+LINK_GREY = "#8a8f98"
+SUFFIXES = {".png", ".svg", ".pdf"}
+
+R_RING = 1.0
+R_IN, R_OUT = 0.80, 1.20
+
+
+def _check(blocks: Blocks, ee_link: int, ground_link: int | None) -> int:
+    if not blocks:
+        raise ValueError("no blocks")
+    joints = [j for _, js in blocks for j in js]
+    n = len(joints)
+    if sorted(joints) != list(range(1, n + 1)):
+        raise ValueError(f"the blocks must hold joints 1..{n} once each, got {joints}")
+    for kind, js in blocks:
+        if kind not in KIND_NAMES:
+            raise ValueError(f"unknown block kind {kind!r} (P, S, T or L)")
+        if len(js) < 1:
+            raise ValueError("empty block")
+        for a, b in itertools.pairwise(js):
+            if b != a % n + 1:
+                raise ValueError(f"block {kind}{list(js)} is not contiguous in loop order")
+    if not 1 <= ee_link <= n:
+        raise ValueError(f"ee_link must be in 1..{n}")
+    if ground_link is not None and (not 1 <= ground_link <= n or ground_link == ee_link):
+        raise ValueError(f"ground_link must be in 1..{n} and differ from ee_link")
+    return n
+
+
+def notation_text(blocks: Blocks, ee_link: int | None = None) -> str:
+    r"""Matplotlib mathtext notation, blocks in loop order, the end-effector link as a bullet.
+
+    P: overlined joints, S: parentheses, T: ``⊥`` between joints, L: braces.
+
+    >>> notation_text([("S", [1, 2, 3]), ("P", [4, 5, 6, 7])], ee_link=2)
+    '(1 2 • 3) – $\\overline{4\\;5\\;6\\;7}$'
+    """
+    parts = []
+    for kind, js in blocks:
+        toks: list[str] = []
+        for i, j in enumerate(js):
+            toks.append(str(j))
+            if i < len(js) - 1:
+                sep = "⊥" if kind == "T" else ""
+                if ee_link == j:
+                    sep += "•"
+                if sep:
+                    toks.append(sep)
+        if kind == "P":
+            body = "$\\overline{" + "\\;".join(t if t != "•" else "\\bullet" for t in toks) + "}$"
+        else:
+            body = " ".join(toks)
+        parts.append({"P": body, "S": f"({body})", "T": body, "L": f"{{{body}}}"}[kind])
+    return " – ".join(parts)
+
+
+def _ang(u: float, n: int) -> float:
+    """Angle (degrees) of loop position u (joint j at u = j - 1), clockwise from the top."""
+    return 90.0 - 360.0 * u / n
+
+
+def _xy(r: float, deg: float) -> tuple[float, float]:
+    return r * math.cos(math.radians(deg)), r * math.sin(math.radians(deg))
+
+
+def _arc(ax: Axes, r: float, u0: float, u1: float, n: int, **kw: Any) -> None:
+    us = np.linspace(u0, u1, max(8, int(abs(u1 - u0) * 40)))
+    th = np.radians([_ang(u, n) for u in us])
+    ax.plot(r * np.cos(th), r * np.sin(th), solid_capstyle="round", **kw)
+
+
+def _tangent_text(ax: Axes, r: float, u: float, n: int, s: str, **kw: Any) -> None:
+    deg = _ang(u, n)
+    x, y = _xy(r, deg)
+    ax.text(x, y, s, rotation=deg - 90, rotation_mode="anchor", ha="center", va="center", **kw)
+
+
+def _cap(kind: str, t: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Outward bulge of a band end cap (0 at the band edges) across the band, t in [-1, 1]:
+    a parenthesis for S, a brace (cusp in the middle) for L, straight otherwise."""
+    s = np.abs(t)
+    if kind == "S":
+        return 0.10 * (1 - t**2)
+    if kind == "L":
+        return 0.16 * np.where(
+            s > 0.6,
+            0.45 * (1 - ((s - 0.6) / 0.4) ** 2),
+            np.where(s > 0.18, 0.45, 0.45 + 0.55 * np.clip(1 - s / 0.18, 0, 1) ** 1.5),
+        )
+    return np.zeros_like(t)
+
+
+def _band(ax: Axes, kind: str, us: float, ue: float, n: int, **kw: Any) -> None:
+    """Arc band from loop position us to ue, its end caps shaped by kind."""
+    per_unit = n / (2 * math.pi * R_RING)  # loop-position units per unit length on the ring
+    uo = np.linspace(us, ue, max(16, int((ue - us) * 40)))
+    t = np.linspace(1.0, -1.0, 41)
+    r_cap = 0.5 * (R_OUT + R_IN) + 0.5 * (R_OUT - R_IN) * t
+    bulge = _cap(kind, t) * per_unit
+    u_all = np.concatenate([uo, ue + bulge, uo[::-1], us - bulge[::-1]])
+    r_all = np.concatenate([np.full_like(uo, R_OUT), r_cap, np.full_like(uo, R_IN), r_cap[::-1]])
+    th = np.radians([_ang(x, n) for x in u_all])
+    ax.add_patch(Polygon(np.column_stack([r_all * np.cos(th), r_all * np.sin(th)]), closed=True, **kw))
+
+
+def _upright_text(ax: Axes, r: float, u: float, n: int, s: str, **kw: Any) -> None:
+    x, y = _xy(r, _ang(u, n))
+    ax.text(x, y, s, ha="center", va="center", **kw)
+
+
+def draw_architecture(
+    blocks: Blocks,
+    ee_link: int,
+    path: str | Path,
+    ground_link: int | None = None,
+    legs: tuple[Sequence[int], Sequence[int]] | None = None,
+    title: str | None = None,
+    mobility: int | None = None,
+) -> Path:
+    """Draw the loop as a ring of joints with its blocks boxed and marked.
+
+    Parameters
+    ----------
+    blocks : sequence of (kind, joints)
+        Blocks in loop order; kind is ``P``, ``S``, ``T`` or ``L``; the joints of a block are
+        consecutive in the loop (``[6, 7, 1]`` is allowed), all blocks together hold 1..n.
+    ee_link : int
+        End-effector link (link i joins joints i and i + 1).
+    path : str or Path
+        Output file; ``.png``, ``.svg`` or ``.pdf``.
+    ground_link : int, optional
+        Ground link; hatched, and the two legs are coloured.
+    legs : pair of sequences of int, optional
+        Joints of the two legs from the ground (default: the two ways round the loop from the
+        ground link to the end-effector link).  Needs ``ground_link``.
+    title : str, optional
+        Figure title (default: the notation).
+    mobility : int, optional
+        Shown in the middle; default ``n - 5``.
+
+    Returns
+    -------
+    Path
+        The written file.
+    """
+    n = _check(blocks, ee_link, ground_link)
+    path = Path(path)
+    if path.suffix.lower() not in SUFFIXES:
+        raise ValueError(f"unsupported picture format {path.suffix!r}: use .png, .svg or .pdf")
+    if legs is not None and ground_link is None:
+        raise ValueError("legs need ground_link")
+    if ground_link is not None and legs is None:
+        g, e = ground_link, ee_link
+        legs = (
+            [(g + k - 1) % n + 1 for k in range(1, (e - g) % n + 1)],
+            [(g - k - 1) % n + 1 for k in range((g - e) % n)],
+        )
+    leg_link: dict[int, int] = {}
+    leg_joint: dict[int, int] = {}
+    motors: set[int] = set()
+    if legs is not None:
+        for li, js in enumerate(legs):
+            js = list(js)
+            if js:
+                motors.add(js[0])
+            for j in js:
+                leg_joint[j] = li
+            # links between consecutive leg joints
+            for a, b in itertools.pairwise(js):
+                leg_link[a if b == a % n + 1 else b] = li
+
+    fig = plt.figure(figsize=(7.0, 7.0))
+    ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
+    ax.set_aspect("equal")
+    ax.axis("off")
+    lim = 1.62
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+
+    # ---- block bands and marks
+    pad = 0.36
+    for kind, js in blocks:
+        u0 = js[0] - 1
+        u1 = u0 + len(js) - 1
+        edge = KIND_EDGE[kind]
+        _band(
+            ax,
+            kind,
+            u0 - pad,
+            u1 + pad,
+            n,
+            facecolor=KIND_FILL[kind],
+            edgecolor=edge,
+            lw=2.0 if kind in ("S", "L") else 1.4,
+            zorder=1,
+        )
+        mid = 0.5 * (u0 + u1)
+        if kind == "P":
+            _arc(ax, R_OUT + 0.05, u0 - pad + 0.02, u1 + pad - 0.02, n, color="k", lw=2.8, zorder=3)
+        if kind == "T":
+            for i in range(len(js) - 1):
+                _upright_text(
+                    ax,
+                    R_RING + 0.11,
+                    u0 + i + 0.5,
+                    n,
+                    "⊥",
+                    fontsize=15,
+                    color="k",
+                    zorder=5,
+                    fontweight="bold",
+                )
+        # block label outside
+        lab = ("B " if kind == "L" else "") + notation_text([(kind, js)], ee_link)
+        deg = _ang(mid, n)
+        x, y = _xy(R_OUT + 0.17, deg)
+        c, s_ = math.cos(math.radians(deg)), math.sin(math.radians(deg))
+        ax.text(
+            x,
+            y,
+            lab,
+            fontsize=12,
+            color=edge,
+            fontweight="bold",
+            zorder=5,
+            ha="left" if c > 0.3 else "right" if c < -0.3 else "center",
+            va="bottom" if s_ > 0.3 else "top" if s_ < -0.3 else "center",
+        )
+
+    # ---- links
+    for link in range(1, n + 1):
+        u0, u1 = link - 1, link
+        if link == ground_link:
+            th0, th1 = _ang(u1, n), _ang(u0, n)
+            ax.add_patch(
+                Wedge(
+                    (0, 0),
+                    R_RING + 0.055,
+                    th0,
+                    th1,
+                    width=0.11,
+                    facecolor="white",
+                    edgecolor="#333333",
+                    hatch="////",
+                    lw=1.0,
+                    zorder=2,
+                )
+            )
+            _upright_text(
+                ax,
+                R_IN - 0.20,
+                link - 0.5,
+                n,
+                "ground",
+                fontsize=10,
+                color="#333333",
+                style="italic",
+                zorder=5,
+            )
+            continue
+        if link == ee_link:
+            _arc(ax, R_RING, u0, u1, n, color=EE_COLOUR, lw=9, zorder=3)
+            _upright_text(
+                ax,
+                R_IN - 0.13,
+                link - 0.5,
+                n,
+                "EE",
+                fontsize=12,
+                color=EE_COLOUR,
+                fontweight="bold",
+                zorder=5,
+            )
+            continue
+        colour = LEG_COLOURS[leg_link[link]] if link in leg_link else LINK_GREY
+        _arc(ax, R_RING, u0, u1, n, color=colour, lw=4.5, zorder=3)
+
+    # ---- joints
+    for j in range(1, n + 1):
+        x, y = _xy(R_RING, _ang(j - 1, n))
+        if j in motors:
+            face, txt, edge = MOTOR_COLOUR, "white", "k"
+        else:
+            face, txt = "white", "k"
+            edge = LEG_COLOURS[leg_joint[j]] if j in leg_joint else "k"
+        ax.add_patch(Circle((x, y), 0.095, facecolor=face, edgecolor=edge, lw=2.0, zorder=6))
+        ax.text(x, y, str(j), ha="center", va="center", fontsize=11, color=txt, fontweight="bold", zorder=7)
+
+    # ---- centre text
+    m = n - 5 if mobility is None else mobility
+    info = [f"n = {n} joints", f"M = {m}", f"end effector: link {ee_link}"]
+    if ground_link is not None:
+        info.append(f"ground: link {ground_link}")
+    ax.text(0, 0, "\n".join(info), ha="center", va="center", fontsize=11, color="#333333", linespacing=1.6)
+
+    # ---- title and legend
+    ax.set_title(title if title is not None else notation_text(blocks, ee_link), fontsize=14, pad=4)
+    handles: list[object] = []
+    kinds_used = []
+    for kind, _ in blocks:
+        if kind not in kinds_used:
+            kinds_used.append(kind)
+    for kind in kinds_used:
+        handles.append(
+            Patch(facecolor=KIND_FILL[kind], edgecolor=KIND_EDGE[kind], label=f"{kind}: {KIND_NAMES[kind]}")
+        )
+    handles.append(Line2D([], [], color=EE_COLOUR, lw=6, label="end-effector link"))
+    if ground_link is not None:
+        handles.append(Patch(facecolor="white", edgecolor="#333333", hatch="////", label="ground link"))
+        handles.append(Line2D([], [], color=LEG_COLOURS[0], lw=4, label="leg 1"))
+        handles.append(Line2D([], [], color=LEG_COLOURS[1], lw=4, label="leg 2"))
+        handles.append(
+            Line2D(
+                [],
+                [],
+                marker="o",
+                ls="",
+                markerfacecolor=MOTOR_COLOUR,
+                markeredgecolor="k",
+                markersize=11,
+                label="motor joint",
+            )
+        )
+    ax.legend(
+        handles=handles,
+        loc="upper center",
+        ncol=2,
+        fontsize=10,
+        frameon=False,
+        bbox_to_anchor=(0.5, 0.02),
+        handlelength=2.2,
+    )
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.15)
+    plt.close(fig)
+    return path
