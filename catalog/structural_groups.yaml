@@ -1,10 +1,8 @@
 # Table 5: the 14 simple structural groups of general constraint one (5R loops, M = 0).
-# Joints are numbered 1-5 along the loop. `dh` is the group's condition list as printed
-# (decoded in shared/paper/NOTES.md). `junction` names the condition between the two blocks:
-#   equal-length  the two links joining the blocks have equal length (S-S: a34 = a51)
-#   equal-twist   the two links joining the blocks have equal twist (P-P; Table 9.1: a17 = a34)
-#   none          no condition between the blocks (S-P)
-#   group         linear-angular: the group's own printed relations (not reduced to a rule)
+# Joints are numbered 1-5 along the loop. `printed` is the group's condition list as printed
+# (decoded in docs/decoding.md). `relations` are the between-block relations (relations.yaml)
+# under which the group's loops move with mobility n - 5: for the angular groups the one of
+# Table 3; for the linear-angular groups the ones the project derived and certified.
 # `column` is the group's column of Table 7 (angular, assigned from the visible first entries of
 # the cells: a = P-P, b = P3-S, c = S3-P, d = S-S) or Table 8 (linear-angular, pairs (5,6)..(13,14)).
 kind: structural_groups
@@ -15,8 +13,8 @@ entries:
     condition: ang-1
     column: d
     blocks: [{kind: S, joints: [1, 2, 3]}, {kind: S, joints: [4, 5]}]
-    junction: equal-length
-    dh: ["a12 = a23 = a45 = 0", "a34 = a51", "d1 = d2 = d3", "d4 = d5"]
+    relations: [ss-centre-distance]
+    printed: ["a12 = a23 = a45 = 0", "a34 = a51", "d1 = d2 = d3", "d4 = d5"]
     confidence: high
     source: Table 5.1
   - id: sg-2
@@ -25,8 +23,8 @@ entries:
     condition: ang-2
     column: b
     blocks: [{kind: S, joints: [1, 2]}, {kind: P, joints: [3, 4, 5]}]
-    junction: none
-    dh: ["a12 = 0", "alpha34 = alpha45 = 0"]
+    relations: [sp-equal-height]
+    printed: ["a12 = 0", "alpha34 = alpha45 = 0"]
     confidence: high
     source: Table 5.2
   - id: sg-3
@@ -35,8 +33,8 @@ entries:
     condition: ang-3
     column: c
     blocks: [{kind: S, joints: [1, 2, 3]}, {kind: P, joints: [4, 5]}]
-    junction: none
-    dh: ["a12 = a23 = 0", "alpha45 = 0", "d1 = d2 = d3"]
+    relations: [sp-equal-height]
+    printed: ["a12 = a23 = 0", "alpha45 = 0", "d1 = d2 = d3"]
     confidence: high
     source: Table 5.3
   - id: sg-4
@@ -45,8 +43,8 @@ entries:
     condition: ang-4
     column: a
     blocks: [{kind: P, joints: [1, 2]}, {kind: P, joints: [3, 4, 5]}]
-    junction: equal-twist
-    dh: ["alpha12 = 0", "alpha34 = alpha45 = 0"]
+    relations: [pp-equal-twist]
+    printed: ["alpha12 = 0", "alpha34 = alpha45 = 0"]
     confidence: high
     source: Table 5.4
   - id: sg-5
@@ -55,8 +53,8 @@ entries:
     condition: lin-1
     column: a
     blocks: [{kind: L, joints: [1, 2, 3]}, {kind: P, joints: [4, 5]}]
-    junction: group
-    dh: ["a12/S(alpha12) = a23/S(alpha23)", "alpha45 = 0", "d1 = d2 = d3 = 0"]
+    relations: [p-parallel-bennett-axis4, p-parallel-symmetry-plane]
+    printed: ["a12/S(alpha12) = a23/S(alpha23)", "alpha45 = 0", "d1 = d2 = d3 = 0"]
     confidence: medium
     source: Table 5.5
   - id: sg-6
@@ -65,8 +63,8 @@ entries:
     condition: lin-2
     column: a
     blocks: [{kind: L, joints: [1, 2]}, {kind: P, joints: [3, 4, 5]}]
-    junction: group
-    dh: ["alpha34 = alpha45 = 0", "d1 = d2 = 0"]
+    relations: [p-parallel-bennett-axis4, p-parallel-symmetry-plane]
+    printed: ["alpha34 = alpha45 = 0", "d1 = d2 = 0"]
     confidence: medium
     source: Table 5.6
   - id: sg-7
@@ -75,8 +73,8 @@ entries:
     condition: lin-3
     column: b
     blocks: [{kind: L, joints: [1, 2, 3]}, {kind: S, joints: [4, 5]}]
-    junction: group
-    dh: ["a12/S(alpha12) = a23/S(alpha23)", "(a or alpha)45 = 0", "d1 = d2 = d3 = 0", "d4 = d5"]
+    relations: [s-point-on-bennett-axis4, s-point-on-symmetry-plane]
+    printed: ["a12/S(alpha12) = a23/S(alpha23)", "(a or alpha)45 = 0", "d1 = d2 = d3 = 0", "d4 = d5"]
     confidence: medium
     source: Table 5.7
   - id: sg-8
@@ -85,8 +83,8 @@ entries:
     condition: lin-4
     column: b
     blocks: [{kind: L, joints: [1, 2]}, {kind: S, joints: [3, 4, 5]}]
-    junction: group
-    dh: ["(a or alpha)34 = (a or alpha)45 = 0", "d1 = d2 = 0", "d3 = d4 = d5"]
+    relations: [s-point-on-bennett-axis4, s-point-on-symmetry-plane]
+    printed: ["(a or alpha)34 = (a or alpha)45 = 0", "d1 = d2 = 0", "d3 = d4 = d5"]
     confidence: medium
     source: Table 5.8
   - id: sg-9
@@ -95,8 +93,8 @@ entries:
     condition: lin-5
     column: c
     blocks: [{kind: S, joints: [1, 2, 3]}, {kind: T, joints: [4, 5]}]
-    junction: group
-    dh: ["a12 = a23 = 0", "d5 = 0", "alpha45 = pi/2", "d1 = d2 = d3"]
+    relations: [s-point-on-symmetry-plane]
+    printed: ["a12 = a23 = 0", "d5 = 0", "alpha45 = pi/2", "d1 = d2 = d3"]
     confidence: medium
     source: Table 5.9
   - id: sg-10
@@ -105,8 +103,8 @@ entries:
     condition: lin-6
     column: c
     blocks: [{kind: S, joints: [1, 2]}, {kind: T, joints: [3, 4, 5]}]
-    junction: group
-    dh: ["a12 = 0", "d4 = d5 = 0", "alpha34 = alpha45 = pi/2", "a34 = a45"]
+    relations: [s-point-on-symmetry-plane]
+    printed: ["a12 = 0", "d4 = d5 = 0", "alpha34 = alpha45 = pi/2", "a34 = a45"]
     confidence: medium
     source: Table 5.10
   - id: sg-11
@@ -115,8 +113,8 @@ entries:
     condition: lin-4
     column: d
     blocks: [{kind: S, joints: [1, 2, 3]}, {kind: L, joints: [4, 5]}]
-    junction: group
-    dh: ["a12 = a23 = 0", "d5 = 0"]
+    relations: [s-point-on-bennett-axis4, s-point-on-symmetry-plane]
+    printed: ["a12 = a23 = 0", "d5 = 0"]
     confidence: medium
     source: Table 5.11
   - id: sg-12
@@ -125,8 +123,8 @@ entries:
     condition: lin-3
     column: d
     blocks: [{kind: L, joints: [1, 2, 3]}, {kind: S, joints: [4, 5]}]
-    junction: group
-    dh: ["d1 = d2 = 0", "a12/S(alpha12) = a23/S(alpha23)", "a34 = (a23^2 + d3^2 tan^2(alpha12))^0.5"]
+    relations: [s-point-on-bennett-axis4, s-point-on-symmetry-plane]
+    printed: ["d1 = d2 = 0", "a12/S(alpha12) = a23/S(alpha23)", "a34 = (a23^2 + d3^2 tan^2(alpha12))^0.5"]
     confidence: medium
     source: Table 5.12
   - id: sg-13
@@ -135,8 +133,8 @@ entries:
     condition: lin-7
     column: e
     blocks: [{kind: L, joints: [1, 2, 3]}, {kind: L, joints: [4, 5]}]
-    junction: group
-    dh: ["d1 = d2 = d3 = 0", "d4 = d5 = 0", "a12/S(alpha12) = a23/S(alpha23)", "a23 = a34 = a45"]
+    relations: [double-bennett-shared-axis]
+    printed: ["d1 = d2 = d3 = 0", "d4 = d5 = 0", "a12/S(alpha12) = a23/S(alpha23)", "a23 = a34 = a45"]
     confidence: medium
     source: Table 5.13
   - id: sg-14
@@ -145,7 +143,7 @@ entries:
     condition: lin-8
     column: e
     blocks: [{kind: S, joints: [1, 2]}, {kind: L, joints: [3, 4, 5]}]
-    junction: group
-    dh: ["d1 = d2 = d3 = 0", "d4 = d5 = 0", "a12/S(alpha12) = a23/S(alpha23)", "a34/S(alpha34) = a45/S(alpha45)", "alpha12 = pi - alpha34", "alpha23 = pi/2"]
+    relations: [s-point-on-bennett-axis4, s-point-on-symmetry-plane]
+    printed: ["d1 = d2 = d3 = 0", "d4 = d5 = 0", "a12/S(alpha12) = a23/S(alpha23)", "a34/S(alpha34) = a45/S(alpha45)", "alpha12 = pi - alpha34", "alpha23 = pi/2"]
     confidence: medium
     source: Table 5.14

@@ -1,12 +1,35 @@
+import os
+
 import pytest
 from click.testing import CliRunner
 
 from overcon_cli.data.catalog import FILES, default_root, load_catalog
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _private_cache(tmp_path_factory):
+    """Certificates are cached in a directory of this test session only (never a stale one)."""
+    old = os.environ.get("OVERCON_CACHE_DIR")
+    os.environ["OVERCON_CACHE_DIR"] = str(tmp_path_factory.mktemp("overcon-cache"))
+    yield
+    if old is None:
+        os.environ.pop("OVERCON_CACHE_DIR", None)
+    else:
+        os.environ["OVERCON_CACHE_DIR"] = old
+
+
 @pytest.fixture(scope="session")
 def cat():
     return load_catalog()
+
+
+@pytest.fixture(scope="session")
+def catalogue(cat):
+    """Every candidate of the rule, certified once for the session."""
+    from overcon_cli.design.catalogue import build_catalogue
+    from overcon_cli.design.enumeration import enumerate_bondings
+
+    return build_catalogue(enumerate_bondings(cat), digest=cat.digest)
 
 
 @pytest.fixture

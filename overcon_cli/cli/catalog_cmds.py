@@ -53,4 +53,41 @@ def catalog_validate() -> None:
     st.emit(views.catalog_validation(st.catalog()))
 
 
-COMMANDS = [catalog_group]
+@click.command("show")
+@click.argument(
+    "ident", metavar="ID", shell_complete=lambda ctx, param, incomplete: _complete_ids(incomplete)
+)
+@click.option(
+    "--seed",
+    type=click.IntRange(0, 2**32 - 1),
+    default=0,
+    show_default=True,
+    help="Seed of the witness geometry of a bonding.",
+)
+@common
+@accepts(*REPORT)
+def show(ident: str, seed: int) -> None:
+    """Show a bonding (conditions, relation, ground choices, ee DoF, witness) or any catalog entry."""
+    from overcon_cli.design.catalogue import certify_bonding
+    from overcon_cli.design.lookup import find
+    from overcon_cli.output import views
+
+    st = state()
+    found = find(st.catalog(), ident)
+    if found.bonding is not None:
+        st.emit(views.bonding_detail(found.bonding, certify_bonding(found.bonding, seed)))
+    else:
+        assert found.entry is not None
+        st.emit(views.catalog_entry(found.kind, found.entry))
+
+
+def _complete_ids(incomplete: str) -> list[object]:
+    from click.shell_completion import CompletionItem
+
+    from overcon_cli.data.catalog import load_catalog
+    from overcon_cli.design.lookup import all_ids
+
+    return [CompletionItem(i) for i in all_ids(load_catalog()) if i.startswith(incomplete)]
+
+
+COMMANDS = [catalog_group, show]

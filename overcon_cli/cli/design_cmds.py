@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
+import sys
+
 import click
 
 from overcon_cli.cli import options
 from overcon_cli.cli.options import (
     BATCH,
-    EXAMPLE,
-    GROUP,
     REPORT,
     accepts,
     common,
@@ -66,11 +66,17 @@ def mobility_cmd(lam: int, loops: int, dofs: list[int] | None, ee_joints: int | 
 @conditions_option
 @options.filters
 @click.option(
+    "--include-uncertified",
+    is_flag=True,
+    help="Also list the candidates the numerics do not certify, with why.",
+)
+@click.option(
     "--compare-paper",
     is_flag=True,
     help="Print the comparison with the published counts on stderr; exit 1 when one differs.",
 )
-@click.option("--ground", is_flag=True, help="Add the distinct ground-link choices with their two legs.")
+@click.option("--ground", is_flag=True, help="Add the distinct ground links: legs, leg self-motion, ee DoF.")
+@options.no_cache_option
 @common
 @accepts(*REPORT)
 def enumerate_cmd(
@@ -79,74 +85,119 @@ def enumerate_cmd(
     group_no: str | None,
     column: str | None,
     id_glob: str | None,
+    include_uncertified: bool,
     compare_paper: bool,
     ground: bool,
+    no_cache: bool,
 ) -> None:
-    """List every structural bonding of the catalog's subspace with its joint-axis conditions.
+    """List every certified structural bonding with its joint-axis conditions and end-effector DoF.
 
-    Exit 0, or 1 with --compare-paper when a computed count differs from the published one.
+    Candidates come from the bonding rule; each is built under its between-block relation and
+    certified numerically (mobility n - 5 along >= 1 rad, no locked joint). Exit 0, or 1 with
+    --compare-paper when a computed count differs from the published one.
     """
+    from overcon_cli.design.catalogue import build_catalogue
     from overcon_cli.design.compare import compare_with_paper, published_classes
-    from overcon_cli.design.enumeration import enumerate_bondings, select
+    from overcon_cli.design.enumeration import enumerate_bondings
+    from overcon_cli.design.verification import matches
     from overcon_cli.output import views
+    from overcon_cli.output.render import progress
 
     st = state()
     cat = st.catalog()
     classes = options.classes(conditions)
     full = enumerate_bondings(cat, options.mobilities(mob), classes)
-    filtered = group_no is not None or column is not None or id_glob is not None
-    res = select(full, int(group_no) if group_no else None, column, id_glob) if filtered else full
-    comps = compare_with_paper(cat, full)
-    grounds = {}
-    if ground:
-        from overcon_cli.design.legs import ground_choices
-
-        grounds = {b.id: ground_choices(b) for b in res.bondings}
-    st.emit(views.enumeration(res, [] if filtered else comps, grounds))
+    with progress(full.total, "certifying") as bar:
+        catalogue = build_catalogue(
+            full,
+            digest=cat.digest,
+            use_cache=not no_cache,
+            progress=bar.advance,
+            measure_uncovered=include_uncertified,
+        )
+    gno = int(group_no) if group_no else None
+    listed = [b for b in catalogue.listed(include_uncertified) if matches(b, gno, column, id_glob)]
+    filtered = gno is not None or column is not None or id_glob is not None
+    comps = compare_with_paper(cat, catalogue.listed(), full.mobilities)
+    st.emit(views.enumeration(catalogue, listed, [] if filtered else comps, ground, include_uncertified))
     if compare_paper:
         for line in views.comparison_lines(comps, classes or tuple(cat.rule.tables), published_classes(cat)):
             st.info(line, always=True)
+        for m, e in catalogue.ee_full().items():
+            st.info(
+                f"M = {m}: the end effector gets its full M DoF in {e['ee_full']} of {e['certified']} "
+                "certified bondings (for some ground link)",
+                always=True,
+            )
         if any(not c.agrees for c in comps):
             click.get_current_context().exit(1)
 
 
 @click.command("verify")
+@click.argument("ids", nargs=-1)
 @mobility_option
 @conditions_option
+@options.filters
 @click.option(
-    "--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Seed of the random geometry."
+    "--seed",
+    type=click.IntRange(0, 2**32 - 1),
+    default=0,
+    show_default=True,
+    help="Seed of the random geometry.",
 )
 @click.option(
-    "--trials", type=click.IntRange(1, 100), default=3, show_default=True, help="Random geometries per loop."
+    "--trials", type=click.IntRange(1, 50), default=3, show_default=True, help="Random geometries per loop."
 )
 @click.option(
-    "--example", "example", type=EXAMPLE, default=None, help="Verify a Table 9 manipulator instead."
+    "--include-uncertified",
+    is_flag=True,
+    help="Also check the candidates no relation covers (built from their printed conditions).",
 )
-@click.option("--group", "group", type=GROUP, default=None, help="Verify structural group N (M = 0) instead.")
 @common
 @accepts(*BATCH)
 def verify_cmd(
-    mob: str, conditions: str, seed: int, trials: int, example: str | None, group: str | None
+    ids: tuple[str, ...],
+    mob: str,
+    conditions: str,
+    group_no: str | None,
+    column: str | None,
+    id_glob: str | None,
+    seed: int,
+    trials: int,
+    include_uncertified: bool,
 ) -> None:
-    """Certify numerically that enumerated bondings have the mobility the rule claims.
+    """Certify numerically that bondings move as claimed, with a witness geometry for each.
 
-    Exit 0 when every requested loop is certified, 1 otherwise.
+    IDS are bonding ids (sg4-M2-P3P4-e1), structural groups (sg-3, M = 0) or Table 9 examples
+    (ex-9.1); without IDS every candidate of the listing options. Exit 0 when every loop is
+    certified, 1 otherwise.
     """
-    from overcon_cli.design.verification import verify_jobs
+    from overcon_cli.design.enumeration import NO_RELATION
+    from overcon_cli.design.verification import select_jobs
     from overcon_cli.output import views
     from overcon_cli.output.render import progress
 
-    if example is not None and group is not None:
-        raise click.UsageError("--example and --group exclude each other")
+    if ids and (group_no or column or id_glob or mob != "all"):
+        raise click.UsageError("IDS exclude --mobility, --group, --column and --id")
     st = state()
-    jobs = verify_jobs(st.catalog(), options.mobilities(mob), options.classes(conditions), example, group)
-    verdicts = []
-    with progress(len(jobs), "verifying") as bar:
-        for job in jobs:
-            verdicts.append(job.run(seed, trials))
-            bar.advance()
-    st.emit(views.verification(verdicts, seed, trials))
-    if not all(v.certified for v in verdicts):
+    cat = st.catalog()
+    gno = int(group_no) if group_no else None
+    jobs = select_jobs(cat, ids, options.mobilities(mob), options.classes(conditions), gno, column, id_glob)
+    if not ids and not include_uncertified:
+        jobs = [j for j in jobs if j.loop.junction != NO_RELATION]
+    writer = views.verification_writer(st.fmt, sys.stdout, seed, trials, st.run_info())
+    ok = True
+    shapes: dict[str, object] = {}
+    try:
+        with progress(len(jobs), "verifying") as bar:
+            for job in jobs:
+                c = job.run(seed, trials, shapes)
+                ok &= c.certified
+                views.add_verdict(writer, job, c)
+                bar.advance()
+    finally:
+        writer.close()
+    if not ok:
         click.get_current_context().exit(1)
 
 

@@ -198,6 +198,11 @@ def filters(f: F) -> F:
     )(f)
 
 
+no_cache_option = click.option(
+    "--no-cache", is_flag=True, help="Recompute every certificate instead of reading the on-disk cache."
+)
+
+
 def mobilities(value: str) -> list[int] | None:
     """``all`` -> None (every mobility), else the one mobility."""
     return None if value == "all" else [int(value)]

@@ -34,11 +34,22 @@ class State:
             self._catalog = load_catalog(self.catalog_path)
         return self._catalog
 
+    def run_info(self) -> dict[str, str]:
+        """Which tool and catalog produced a result (goes into every JSON document)."""
+        from overcon_cli import __version__
+
+        return {"tool": "overcon", "version": __version__, "catalog": self.catalog().digest}
+
     def emit(self, report: Report, fmt: str | None = None) -> None:
-        """Write a report to stdout in the requested format."""
+        """Write a report to stdout in the requested format (JSON objects say who made them)."""
+        from dataclasses import replace
+
         from overcon_cli.output.formats import write_report
 
-        write_report(report, fmt or self.fmt, sys.stdout)
+        fmt = fmt or self.fmt
+        if fmt in ("json", "jsonl") and isinstance(report.record, dict):
+            report = replace(report, record={**report.record, "run": self.run_info()})
+        write_report(report, fmt, sys.stdout)
 
     def info(self, message: str, always: bool = False) -> None:
         """A progress or log line on stderr (silent with ``--quiet`` unless ``always``)."""

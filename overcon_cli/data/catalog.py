@@ -50,6 +50,7 @@ __all__ = [
     "LoopCondition",
     "PublishedCount",
     "RRRSFamily",
+    "Relation",
     "StructuralGroup",
     "default_root",
     "load_catalog",
@@ -58,6 +59,7 @@ __all__ = [
 FILES = {
     "bonding_rule": "bonding_rule.yaml",
     "joint_conditions": "joint_conditions.yaml",
+    "relations": "relations.yaml",
     "angular_conditions": "angular_conditions.yaml",
     "linear_angular_conditions": "linear_angular_conditions.yaml",
     "structural_groups": "structural_groups.yaml",
@@ -67,7 +69,6 @@ FILES = {
     "published_counts": "published_counts.yaml",
 }
 CLASSES = ("angular", "linear-angular")
-JUNCTIONS = ("equal-length", "equal-twist", "none", "group")
 STYLES = ("ascii", "unicode")
 T = TypeVar("T")
 
@@ -111,6 +112,20 @@ class LoopCondition:
 
 
 @dataclass(frozen=True)
+class Relation:
+    """A between-block relation: how two blocks must sit for their loop to have mobility n - 5."""
+
+    id: str
+    cls: str
+    blocks: tuple[tuple[str, str], ...]  # the kind pairs it joins (either order)
+    la_size: int | None
+    tag: str
+    sentence: str
+    derivation: str
+    source: str
+
+
+@dataclass(frozen=True)
 class StructuralGroup:
     """A 5R structural group of Table 5 (M = 0 by Eq. 28)."""
 
@@ -121,7 +136,7 @@ class StructuralGroup:
     condition: str
     column: str
     blocks: tuple[Block, Block]
-    junction: str
+    relations: tuple[str, ...]
     printed: tuple[str, ...]
     confidence: str
     source: str
@@ -213,6 +228,7 @@ class Catalog:
     root: str
     rule: BondingRule
     joint_conditions: tuple[JointCondition, ...]
+    relations: tuple[Relation, ...]
     angular_conditions: tuple[LoopCondition, ...]
     linear_angular_conditions: tuple[LoopCondition, ...]
     structural_groups: tuple[StructuralGroup, ...]
@@ -227,6 +243,10 @@ class Catalog:
     def by_id(self) -> dict[str, tuple[str, dict[str, Any]]]:
         """Map every id to (kind, raw entry)."""
         return {e["id"]: (kind, e) for kind, entries in self.raw.items() for e in entries}
+
+    def relation(self, rid: str) -> Relation:
+        """A between-block relation by id."""
+        return _find(self.relations, rid, "relation")
 
     def group(self, gid: str) -> StructuralGroup:
         """A structural group by id (``sg-N``)."""
@@ -392,7 +412,8 @@ def _load(root: Traversable | Path, label: str) -> Catalog:
     ang = tuple(_loop_condition(f, "angular", kinds) for f in each("angular_conditions"))
     lin = tuple(_loop_condition(f, "linear-angular", kinds) for f in each("linear_angular_conditions"))
     conds = {c.id: c for c in ang + lin}
-    groups = tuple(_group(f, rule, kinds, conds) for f in each("structural_groups"))
+    rels = tuple(_relation(f, kinds) for f in each("relations"))
+    groups = tuple(_group(f, rule, kinds, conds, {r.id: r for r in rels}) for f in each("structural_groups"))
     chains = tuple(_chain(f, rule) for f in each("end_effector_chains"))
     fams = tuple(_family(f) for f in each("rrrs_families"))
     gids = {g.id: g for g in groups}
@@ -401,7 +422,7 @@ def _load(root: Traversable | Path, label: str) -> Catalog:
     )
     pubs = tuple(_published(f) for f in each("published_counts"))
     return Catalog(
-        label, rule, jcs, ang, lin, groups, chains, fams, exs, pubs, styles, files.digest, files.raw
+        label, rule, jcs, rels, ang, lin, groups, chains, fams, exs, pubs, styles, files.digest, files.raw
     )
 
 
@@ -451,6 +472,39 @@ def _styles(files: _Files, jcs: tuple[JointCondition, ...]) -> dict[str, Style]:
     return out
 
 
+def _relation(f: _Entry, kinds: frozenset[str]) -> Relation:
+    from overcon_cli.kinematics.relations import BUILDERS
+    from overcon_cli.model.conditions import DH_RELATIONS
+
+    cls = f.get("class", str)
+    if cls not in CLASSES:
+        raise f.error(f"'class' must be one of {', '.join(CLASSES)}")
+    pairs = []
+    for key in ("blocks", "also_blocks"):
+        pair = f.get(key, list, optional=key == "also_blocks")
+        if pair is None:
+            continue
+        if len(pair) != 2 or not all(isinstance(k, str) and k in kinds for k in pair):
+            raise f.error(f"'{key}' must name two known block kinds")
+        pairs.append((str(pair[0]), str(pair[1])))
+    la_size = f.get("la_size", int, optional=True)
+    if f.id not in BUILDERS or f.id not in DH_RELATIONS:
+        raise f.error("no construction or DH conditions for this relation in the code")
+    tag = f.get("tag", str)
+    if tag and not (tag.isalnum() and tag.islower() and len(tag) <= 4):
+        raise f.error("'tag' must be up to 4 lower-case letters or digits")
+    return Relation(
+        f.id,
+        cls,
+        tuple(pairs),
+        la_size,
+        tag,
+        " ".join(f.get("sentence", str).split()),
+        " ".join(f.get("derivation", str).split()),
+        f.get("source", str),
+    )
+
+
 def _loop_condition(f: _Entry, cls: str, kinds: frozenset[str]) -> LoopCondition:
     blocks = tuple(f.get("blocks", list, optional=True) or ())
     for k in blocks:
@@ -486,7 +540,11 @@ def _blocks(f: _Entry, kinds: frozenset[str]) -> tuple[Block, ...]:
 
 
 def _group(
-    f: _Entry, rule: BondingRule, kinds: frozenset[str], conds: Mapping[str, LoopCondition]
+    f: _Entry,
+    rule: BondingRule,
+    kinds: frozenset[str],
+    conds: Mapping[str, LoopCondition],
+    relations: Mapping[str, Relation],
 ) -> StructuralGroup:
     blocks = _blocks(f, kinds)
     j = sum(b.size for b in blocks)
@@ -504,15 +562,21 @@ def _group(
         raise f.error(f"unknown condition '{cond}'")
     if conds[cond].cls != cls:
         raise f.error(f"a {cls} group cannot take the {conds[cond].cls} condition '{cond}'")
-    junction = f.get("junction", str)
-    if junction not in JUNCTIONS:
-        raise f.error(f"unknown junction '{junction}' (known: {', '.join(JUNCTIONS)})")
+    rels = f.get("relations", list)
+    kinds_of_group = tuple(sorted(b.kind for b in blocks))
+    for r in rels:
+        if not isinstance(r, str) or r not in relations:
+            raise f.error(f"unknown relation {str(r)[:40]!r}")
+        if relations[r].cls != cls:
+            raise f.error(f"a {cls} group cannot take the {relations[r].cls} relation '{r}'")
+        if kinds_of_group not in {tuple(sorted(p)) for p in relations[r].blocks}:
+            raise f.error(f"relation '{r}' joins {relations[r].blocks}, not the group's blocks")
     column = f.get("column", str)
     if len(column) != 1 or column not in "abcde":
         raise f.error("'column' must be one letter a-e")
-    printed = f.get("dh", list)
+    printed = f.get("printed", list)
     if not all(isinstance(x, str) for x in printed):
-        raise f.error("'dh' must be a list of strings")
+        raise f.error("'printed' must be a list of strings")
     return StructuralGroup(
         f.id,
         f.get("number", int),
@@ -521,7 +585,7 @@ def _group(
         cond,
         column,
         (blocks[0], blocks[1]),
-        junction,
+        tuple(rels),
         tuple(printed),
         f.get("confidence", str),
         f.get("source", str),

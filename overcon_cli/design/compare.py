@@ -3,19 +3,21 @@
 >>> from overcon_cli.data.catalog import load_catalog
 >>> from overcon_cli.design.enumeration import enumerate_bondings
 >>> cat = load_catalog()
->>> comps = compare_with_paper(cat, enumerate_bondings(cat, classes=["angular"]))
->>> all(c.agrees for c in comps), len(comps) > 0
-(True, True)
+>>> res = enumerate_bondings(cat, classes=["angular"])
+>>> comps = compare_with_paper(cat, res.bondings, res.mobilities)
+>>> all(c.agrees for c in comps), len(comps)
+(True, 9)
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog
-    from overcon_cli.design.enumeration import Enumeration
+    from overcon_cli.design.enumeration import Bonding
 
 __all__ = ["Comparison", "compare_with_paper", "published_classes"]
 
@@ -50,18 +52,19 @@ def published_classes(catalog: Catalog) -> set[str]:
     return {ref.cls for ref in catalog.published_counts}
 
 
-def compare_with_paper(catalog: Catalog, result: Enumeration) -> list[Comparison]:
-    """Compare the counts of ``result`` with every published reference of the catalog.
+def compare_with_paper(
+    catalog: Catalog, bondings: Sequence[Bonding], mobilities: Sequence[int]
+) -> list[Comparison]:
+    """Compare the counts of ``bondings`` (the listed ones) with every published reference.
 
-    A reference is compared only when the enumeration covers it (its class and, for a total, every
-    mobility the catalog allows).
+    A reference is compared only when its class is listed and, for a total, every mobility the
+    catalog allows is.
     """
-    ms = set(result.counts)
+    ms = set(mobilities)
     out = []
     for ref in catalog.published_counts:
-        mine = [b for b in result.bondings if b.group.cls == ref.cls and b.table == ref.table]
-        listed = any(b.group.cls == ref.cls for b in result.bondings)
-        if not listed:
+        mine = [b for b in bondings if b.group.cls == ref.cls and b.table == ref.table]
+        if not any(b.group.cls == ref.cls for b in bondings):
             continue
         if ref.mobility is not None and ref.mobility in ms:
             got = sum(1 for b in mine if b.mobility == ref.mobility)

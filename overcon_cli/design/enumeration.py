@@ -1,4 +1,4 @@
-"""Enumeration of structural bondings (Section 8, Tables 7-8) by the project's rule.
+"""Enumeration of the candidate bondings (Section 8, Tables 7-8) by the project's rule.
 
 The rule (README "Enumeration rule"; its numbers come from the catalog's ``bonding_rule``):
 
@@ -8,55 +8,69 @@ The rule (README "Enumeration rule"; its numbers come from the catalog's ``bondi
 2. Every block holds ``min_block`` to ``max_block`` joints (3 to 6: a block of 2 is locked, one
    of more than 6 has a self-motion).
 3. The end-effector link joins two joints of the block grown from the group's 3-joint block.
-4. Bondings whose loops have the same canonical form (rotation, reflection, exchange of blocks of
-   the same kind) are the same.
+4. The two blocks are joined by one of the group's between-block relations
+   (``relations.yaml``); a candidate no relation can build keeps ``relation = None``.
+5. Candidates whose loops (kinds, ee link, relation) have the same canonical form are the same
+   bonding, whichever groups they came from.
+
+Which candidates really move is decided by :mod:`overcon_cli.design.catalogue`.
 
 >>> from overcon_cli.data.catalog import load_catalog
 >>> res = enumerate_bondings(load_catalog(), mobilities=[2], classes=["angular"])
->>> len(res.bondings), res.counts[2]["a"]
-(12, 3)
+>>> len(res.bondings)
+12
 """
 
 from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
+from overcon_cli.kinematics.relations import applies
 from overcon_cli.model import mobility
 from overcon_cli.model.errors import DomainError
 from overcon_cli.model.loop import Block, Loop
 
 if TYPE_CHECKING:
-    from overcon_cli.data.catalog import Catalog, EndEffectorChain, StructuralGroup
+    from overcon_cli.data.catalog import Catalog, EndEffectorChain, Relation, StructuralGroup
     from overcon_cli.model.notation import Style
 
-__all__ = ["Bonding", "Enumeration", "column_key", "enumerate_bondings", "select"]
+__all__ = ["NO_RELATION", "Bonding", "Enumeration", "enumerate_bondings"]
 
 REJECT_SIZE = "block size outside the rule's range"
 REJECT_DUPLICATE = "duplicate (same canonical loop)"
+NO_RELATION = "printed"  # the junction tag of a candidate no relation covers
 
 
 @dataclass(frozen=True)
 class Bonding:
-    """One manipulator architecture: a structural group with an end-effector chain bonded in.
+    """One candidate architecture: a structural group with an end-effector chain bonded in.
 
-    The loop is the identity; everything else is derived from it, the group and the chain.
+    The loop (with its relation as junction) is the identity; ``groups`` lists every group whose
+    rule gives it, the first being the one its id names.
     """
 
-    group: StructuralGroup
+    groups: tuple[StructuralGroup, ...]
     chain: EndEffectorChain
     loop: Loop
     mobility: int
     table: int
+    relation: Relation | None
     styles: dict[str, Style] = field(repr=False, compare=False, hash=False)
 
     @property
+    def group(self) -> StructuralGroup:
+        """The group the id names (the lowest-numbered one)."""
+        return self.groups[0]
+
+    @property
     def id(self) -> str:
-        """``sg<group>-M<m>-<kind><size><kind><size>-e<ee link>``."""
+        """``sg<group>-M<m>-<kind><size><kind><size>-e<ee link>[-<relation tag>]``."""
         blocks = "".join(f"{b.kind}{b.size}" for b in self.loop.blocks)
-        return f"sg{self.group.number}-M{self.mobility}-{blocks}-e{self.loop.ee_link}"
+        tag = f"-{self.relation.tag}" if self.relation is not None and self.relation.tag else ""
+        return f"sg{self.group.number}-M{self.mobility}-{blocks}-e{self.loop.ee_link}{tag}"
 
     @property
     def n(self) -> int:
@@ -78,12 +92,13 @@ class Bonding:
         """The paper-style notation of the loop."""
         return self.loop.notation(self.styles[style])
 
-    def conditions(self, style: str = "unicode", convention: str = "paper") -> tuple[str, ...]:
-        """Joint-numbered axis conditions."""
+    def conditions(self, style: str = "unicode", convention: str = "dh") -> tuple[str, ...]:
+        """Joint-numbered axis conditions (``dh``: sufficient DH; ``paper``: the paper's form)."""
         return self.loop.conditions(self.styles[style], convention)
 
     def to_record(self) -> dict[str, Any]:
         """Plain-data form (the JSON schema of ``enumerate``)."""
+        rel = self.relation
         return {
             "id": self.id,
             "table": self.table,
@@ -92,40 +107,35 @@ class Bonding:
             "group": self.group.id,
             "group_number": self.group.number,
             "group_name": self.group.name,
+            "groups": [g.id for g in self.groups],
             "ee_chain": self.chain.id,
             "mobility": self.mobility,
             "joints": self.n,
             "blocks": [{"kind": b.kind, "joints": list(b.joints)} for b in self.blocks],
             "ee_link": list(self.ee_link),
+            "relation": rel.id if rel is not None else None,
+            "relation_text": rel.sentence if rel is not None else None,
             "notation": self.notation("ascii"),
             "notation_unicode": self.notation("unicode"),
-            "conditions": list(self.conditions("unicode")),
-            "conditions_ascii": list(self.conditions("ascii")),
+            "conditions": list(self.conditions("unicode", "dh")),
+            "conditions_ascii": list(self.conditions("ascii", "dh")),
+            "conditions_paper": list(self.conditions("ascii", "paper")),
         }
 
 
 @dataclass(frozen=True)
 class Enumeration:
-    """Result of :func:`enumerate_bondings`: bondings, counts per M and column, rule statistics."""
+    """The candidate bondings of the rule and its statistics."""
 
     bondings: tuple[Bonding, ...]
-    counts: dict[int, dict[str, int]]
+    mobilities: tuple[int, ...]
     candidates: int
     rejected: dict[str, int]
 
     @property
     def total(self) -> int:
-        """Number of distinct bondings."""
+        """Number of distinct candidate bondings."""
         return len(self.bondings)
-
-    def to_record(self) -> dict[str, Any]:
-        """Plain-data form (the JSON schema of ``enumerate``)."""
-        return {
-            "bondings": [b.to_record() for b in self.bondings],
-            "counts": {str(m): row for m, row in self.counts.items()},
-            "total": self.total,
-            "rule": {"candidates": self.candidates, "rejected": self.rejected},
-        }
 
 
 def _splits(group: StructuralGroup, m: int, lo: int, hi: int) -> Iterator[tuple[int, int, bool]]:
@@ -137,18 +147,10 @@ def _splits(group: StructuralGroup, m: int, lo: int, hi: int) -> Iterator[tuple[
         yield a, b, lo <= a <= hi and lo <= b <= hi
 
 
-def _bonding(
-    catalog: Catalog, group: StructuralGroup, m: int, chain: EndEffectorChain, a: int, b: int, k: int
-) -> Bonding:
-    lam = catalog.rule.lam
-    n = a + b
-    if mobility.mobility(mobility.general_constraint(lam), catalog.rule.loops, [1] * n) != m:
-        raise DomainError(f"Eq. 28 and Eq. 33 disagree for {group.id}, M = {m}")
-    A, B = group.three_block.kind, group.two_block.kind
-    junction = f"group:{group.id}" if group.junction == "group" else group.junction
-    loop = Loop.of((A, a), (B, b), ee_link=k, junction=junction)
-    table = catalog.rule.tables[group.cls]
-    return Bonding(group, chain, loop, m, table, dict(catalog.styles))
+def _candidates(group: StructuralGroup, loop: Loop) -> list[Loop]:
+    """The loop under each of the group's relations that builds it, or the bare candidate."""
+    out = [replace(loop, junction=r) for r in group.relations if applies(r, loop)]
+    return out or [replace(loop, junction=NO_RELATION)]
 
 
 def enumerate_bondings(
@@ -159,7 +161,7 @@ def enumerate_bondings(
     Parameters
     ----------
     catalog : Catalog
-        Source of the structural groups (Table 5), end-effector chains (Table 6) and the rule.
+        Source of the groups (Table 5), chains (Table 6), relations and the rule.
     mobilities : sequence of int, optional
         Mobilities M to list (default: every M the chains give, M >= the rule's minimum).
     classes : sequence of str, optional
@@ -168,7 +170,7 @@ def enumerate_bondings(
     Returns
     -------
     Enumeration
-        The distinct bondings, sorted by M, table, column, group and id.
+        The distinct candidates, sorted by M, table, column, group and id.
 
     Raises
     ------
@@ -176,12 +178,13 @@ def enumerate_bondings(
         For a mobility no chain gives.
     """
     allowed = catalog.mobilities()
-    ms = sorted(set(mobilities if mobilities is not None else allowed))
+    ms = tuple(sorted(set(mobilities if mobilities is not None else allowed)))
     for m in ms:
         if m not in allowed:
             raise DomainError(f"no parallel manipulator of mobility M = {m} (M must be in {allowed})")
     classes = tuple(classes) if classes is not None else tuple(catalog.rule.tables)
     lo, hi = catalog.rule.min_block, catalog.rule.max_block
+    d = mobility.general_constraint(catalog.rule.lam)
     kept: dict[tuple[str, ...], Bonding] = {}
     rejected: Counter[str] = Counter()
     candidates = 0
@@ -197,49 +200,21 @@ def enumerate_bondings(
                     if not ok:
                         rejected[REJECT_SIZE] += 1
                         continue
-                    cand = _bonding(catalog, group, m, chain, a, b, k)
-                    key = (str(cand.table), *cand.loop.canonical_form())
-                    if key in kept:
-                        rejected[REJECT_DUPLICATE] += 1
-                        continue
-                    kept[key] = cand
+                    if mobility.mobility(d, catalog.rule.loops, [1] * (a + b)) != m:  # Eq. 28 vs 33
+                        raise DomainError(f"Eq. 28 and Eq. 33 disagree for {group.id}, M = {m}")
+                    bare = Loop.of((group.three_block.kind, a), (group.two_block.kind, b), ee_link=k)
+                    for loop in _candidates(group, bare):
+                        key = loop.canonical_form()
+                        if key in kept:
+                            rejected[REJECT_DUPLICATE] += 1
+                            old = kept[key]
+                            if group not in old.groups:
+                                kept[key] = replace(old, groups=(*old.groups, group))
+                            continue
+                        rel = catalog.relation(loop.junction) if loop.junction != NO_RELATION else None
+                        table = catalog.rule.tables[group.cls]
+                        kept[key] = Bonding((group,), chain, loop, m, table, rel, dict(catalog.styles))
     bondings = sorted(
         kept.values(), key=lambda x: (x.mobility, x.table, x.group.column, x.group.number, x.id)
     )
-    return Enumeration(tuple(bondings), _counts(bondings, ms), candidates, dict(rejected))
-
-
-def _counts(bondings: Sequence[Bonding], ms: Sequence[int]) -> dict[int, dict[str, int]]:
-    mixed = len({b.table for b in bondings}) > 1
-    counts: dict[int, dict[str, int]] = {}
-    for m in ms:
-        row = Counter(column_key(b, mixed) for b in bondings if b.mobility == m)
-        counts[m] = dict(sorted(row.items())) | {"total": sum(row.values())}
-    return counts
-
-
-def select(
-    res: Enumeration, group: int | None = None, column: str | None = None, pattern: str | None = None
-) -> Enumeration:
-    """The bondings of ``res`` of one group number, one column, and/or ids matching a glob.
-
-    >>> from overcon_cli.data.catalog import load_catalog
-    >>> res = enumerate_bondings(load_catalog(), classes=["angular"])
-    >>> select(res, group=4, pattern="*-M2-*").total
-    3
-    """
-    from fnmatch import fnmatchcase
-
-    keep = tuple(
-        b
-        for b in res.bondings
-        if (group is None or b.group.number == group)
-        and (column is None or b.group.column == column)
-        and (pattern is None or fnmatchcase(b.id, pattern))
-    )
-    return Enumeration(keep, _counts(keep, list(res.counts)), res.candidates, res.rejected)
-
-
-def column_key(b: Bonding, mixed: bool) -> str:
-    """Column label of counts: the letter, prefixed by the table number when both are listed."""
-    return f"{b.table}{b.group.column}" if mixed else b.group.column
+    return Enumeration(tuple(bondings), ms, candidates, dict(rejected))

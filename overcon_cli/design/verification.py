@@ -1,54 +1,109 @@
-"""Which loops ``verify`` certifies: enumerated bondings, a structural group, or a Table 9 example.
+"""What ``verify`` certifies: bondings (all, filtered, or by id), structural groups, Table 9 examples.
 
 >>> from overcon_cli.data.catalog import load_catalog
->>> jobs = verify_jobs(load_catalog(), None, ("angular",), None, "3")
->>> [(j.id, j.expected) for j in jobs]
-[('sg-3', 0)]
+>>> jobs = select_jobs(load_catalog(), ids=["sg-3", "ex-9.1"])
+>>> [(j.id, j.kind, j.expected) for j in jobs]
+[('sg-3', 'group', 0), ('ex-9.1', 'example', 2)]
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from fnmatch import fnmatchcase
+from typing import TYPE_CHECKING, Any
 
-from overcon_cli.design.enumeration import enumerate_bondings
-from overcon_cli.kinematics.certify import Verdict, verify_loop
+from overcon_cli.design.catalogue import Certification, certify_loop
+from overcon_cli.design.enumeration import NO_RELATION, Bonding, enumerate_bondings
+from overcon_cli.kinematics.relations import applies
+from overcon_cli.model.errors import DomainError, one_line
 from overcon_cli.model.loop import Loop
 
 if TYPE_CHECKING:
-    from overcon_cli.data.catalog import Catalog
+    from overcon_cli.data.catalog import Catalog, StructuralGroup
 
-__all__ = ["Job", "verify_jobs"]
+__all__ = ["Job", "matches", "select_jobs"]
 
 
 @dataclass(frozen=True)
 class Job:
-    """One loop to certify and the mobility it should have."""
+    """One loop to certify: a bonding, a structural group (M = 0) or a Table 9 example."""
 
     id: str
+    kind: str
+    cls: str
     loop: Loop
     expected: int
+    bonding: Bonding | None = None
 
-    def run(self, seed: int, trials: int) -> Verdict:
-        """Certify the loop on ``trials`` seeded random geometries."""
-        return verify_loop(self.id, self.loop, self.expected, seed, trials)
+    def run(self, seed: int, trials: int, shapes: dict[str, Any] | None = None) -> Certification:
+        """Certify the loop on ``trials`` seeded random geometries of its relation."""
+        return certify_loop(self.id, self.loop, self.expected, seed, trials, shapes)
+
+    def describe(self) -> dict[str, Any]:
+        """What is being certified (merged into the ``verify`` record)."""
+        return {"kind": self.kind, "class": self.cls, "joints": self.loop.n}
 
 
-def verify_jobs(
+def matches(b: Bonding, group: int | None, column: str | None, pattern: str | None) -> bool:
+    """Whether a bonding passes the ``--group``, ``--column`` and ``--id`` filters."""
+    return (
+        (group is None or any(g.number == group for g in b.groups))
+        and (column is None or any(g.column == column for g in b.groups))
+        and (pattern is None or fnmatchcase(b.id, pattern))
+    )
+
+
+def _group_loop(g: StructuralGroup) -> Loop:
+    for r in g.relations:
+        loop = Loop(g.blocks, junction=r)
+        if applies(r, loop):
+            return loop
+    return Loop(g.blocks, junction=NO_RELATION)
+
+
+def select_jobs(
     catalog: Catalog,
-    mobilities: Sequence[int] | None,
-    classes: Sequence[str] | None,
-    example: str | None = None,
-    group: str | None = None,
+    ids: Sequence[str] = (),
+    mobilities: Sequence[int] | None = None,
+    classes: Sequence[str] | None = None,
+    group: int | None = None,
+    column: str | None = None,
+    pattern: str | None = None,
 ) -> list[Job]:
-    """The loops to certify: an example (by number or id), a group (by number), or bondings."""
-    if example is not None:
-        eid = example if example.startswith("ex-") else f"ex-{example}"
-        ex = catalog.example(eid)
-        return [Job(ex.id, Loop(ex.blocks), ex.mobility)]
-    if group is not None:
-        g = catalog.group(f"sg-{group}")
-        return [Job(g.id, Loop(g.blocks), 0)]
-    res = enumerate_bondings(catalog, mobilities, classes)
-    return [Job(b.id, b.loop, b.mobility) for b in res.bondings]
+    """The loops to certify: the named ones, or every candidate bonding passing the filters.
+
+    Raises
+    ------
+    DomainError
+        For an id that names no bonding, group or example.
+    """
+    res = enumerate_bondings(catalog, mobilities if not ids else None, classes if not ids else None)
+    by_id = {b.id: b for b in res.bondings}
+    if not ids:
+        return [
+            Job(b.id, "bonding", b.group.cls, b.loop, b.mobility, b)
+            for b in res.bondings
+            if matches(b, group, column, pattern)
+        ]
+    jobs = []
+    for ident in ids:
+        if ident in by_id:
+            b = by_id[ident]
+            jobs.append(Job(b.id, "bonding", b.group.cls, b.loop, b.mobility, b))
+            continue
+        eid = ident if ident.startswith("ex-") else f"ex-{ident}"
+        try:
+            g = catalog.group(ident)
+            jobs.append(Job(g.id, "group", g.cls, _group_loop(g), 0))
+            continue
+        except KeyError:
+            pass
+        try:
+            ex = catalog.example(eid)
+        except KeyError:
+            raise DomainError(f"no bonding, structural group or example {one_line(ident, 60)!r}") from None
+        g = catalog.group(ex.group)
+        loop = Loop(ex.blocks, junction=g.relations[0] if g.cls == "angular" else NO_RELATION)
+        jobs.append(Job(ex.id, "example", ex.cls, loop, ex.mobility))
+    return jobs

@@ -1,147 +1,284 @@
-"""Numeric certification of a loop's mobility: screw rank and path following.
+"""Numeric certification of a loop's mobility, its end-effector DoF, and its witness geometry.
 
-For each loop, ``trials`` random geometries satisfying its joint-axis conditions are drawn
-(seeded) and measured: the instantaneous mobility is n - rank of the screw Jacobian at the
-assembled pose; the finite mobility is checked by following the motion (predictor along the
-kernel, Newton corrector back onto the closure): rank and closure must stay put.
+A loop of ``n`` revolute joints is given by its axes at a closed configuration (the *witness*:
+a point and a unit direction per joint, in loop order; link ``k`` joins joints ``k`` and
+``k + 1``). With joint angles measured from it the closure is the product of exponentials
+``exp(xi_1 theta_1) ... exp(xi_n theta_n) = I``, which holds at ``theta = 0``.
 
+* instantaneous mobility: ``n - rank`` of the 6 x n screw matrix at the witness;
+* finite mobility: the motion is followed along ``M`` independent kernel directions (one path
+  each, :func:`~overcon_cli.kinematics.continuation.follow_path`) until some joint has turned
+  1 rad, the rank checked at every step; a direction that stops short is tried backwards;
+* a loop is *certified* when instantaneous == finite == expected mobility, every path reached
+  the target turn (or closed on itself), no joint is locked and no two axes stay on one line
+  (an idle pair of coaxial hinges).
+
+The end-effector DoF relative to a ground link is the rank of the map from the loop's joint
+velocities (its kernel) to the twist of the end-effector link relative to the ground link: the
+sum of the twists of one leg's joints. It is taken as the largest over the witness and two closed
+points along a path.
+
+>>> from overcon_cli.kinematics.geometry import random_axes
 >>> from overcon_cli.model.loop import Loop
->>> v = verify_loop("sg-2", Loop.of(("S", 2), ("P", 3)), expected=0, seed=0, trials=2)
->>> v.certified, v.instantaneous_mobility
-(True, 0)
+>>> rng = np.random.default_rng(0)
+>>> pts, dirs = random_axes(Loop.of(("P", 3), ("S", 4)), rng)
+>>> c = certify(pts, dirs, 2, rng)
+>>> c.certified, c.instantaneous_mobility, c.finite_mobility, c.path_rad >= 1.0
+(True, 2, 2, True)
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
-from overcon_cli.kinematics.geometry import random_axes
+from overcon_cli.kinematics.continuation import PathReport, StepControl, follow_path
 from overcon_cli.kinematics.screws import Array, closure_and_jacobian, rank_and_kernel, twists, unit
-from overcon_cli.model.errors import NotConstructible
+from overcon_cli.model.errors import DomainError
 
-if TYPE_CHECKING:
-    from overcon_cli.model.loop import Loop
+__all__ = [
+    "COAXIAL_TOL",
+    "LOCK_TOL",
+    "Certificate",
+    "certify",
+    "coaxial_pairs",
+    "ee_dof_per_ground",
+    "finite_mobility",
+    "from_witness",
+    "kernel_samples",
+    "legs",
+    "moved_axes",
+    "to_witness",
+]
 
-__all__ = ["CLOSE_TOL", "Measurement", "Verdict", "measure", "stable_hash", "verify_loop"]
-
-CLOSE_TOL = 1e-10
+LOCK_TOL = 1e-6
+"""A joint whose kernel row and whose turn on every path stay below this (rad) is locked."""
+COAXIAL_TOL = 1e-7
+"""Two axes closer than this (relative to the loop size) in direction and position are one line."""
+FINITE_RAD = 0.05
+"""A path must turn at least this far with the start rank for the rank to count as finite."""
 
 
 @dataclass(frozen=True)
-class Measurement:
-    """Mobility of one loop geometry."""
+class Certificate:
+    """Mobility certificate of one loop geometry.
+
+    Attributes
+    ----------
+    n, expected_mobility, instantaneous_mobility, finite_mobility : int
+        Joints; the claimed mobility; ``n - rank`` at the witness; the mobility held over a
+        stretch of motion (the start mobility when some path turned :data:`FINITE_RAD` with
+        the start rank, else 0).
+    path_rad : float
+        Smallest over the paths of the largest joint turn reached (rad).
+    locked_joints : tuple of int
+        Joints that never move.
+    idle_pairs : tuple of tuple of int
+        Pairs of joints whose axes stay on one line along the motion.
+    max_residual : float
+        Largest closure residual at an accepted point.
+    certified : bool
+        Whether every condition above holds.
+    reason : str
+        Why not, when not.
+    paths : tuple of PathReport
+        The followed paths.
+    """
 
     n: int
-    instantaneous: int
-    finite: int
-    max_residual: float
-    locked: tuple[int, ...]  # joint numbers that never move
-    moved: float  # joint-space distance travelled along the path
-
-
-def measure(
-    pts: Array, dirs: Array, rng: np.random.Generator, steps: int = 8, h: float = 0.05
-) -> Measurement:
-    """Instantaneous and finite mobility of a loop with the given axes (see module docstring)."""
-    xis = twists(pts, dirs)
-    n = len(xis)
-    th = np.zeros(n)
-    _, J = closure_and_jacobian(xis, th)
-    r0, K = rank_and_kernel(J)
-    inst = n - r0
-    if inst == 0:
-        return Measurement(n, 0, 0, 0.0, tuple(range(1, n + 1)), 0.0)
-    locked0 = np.linalg.norm(K, axis=1) < 1e-7
-    t = K @ unit(rng.normal(size=inst))
-    start, max_res, max_rank, travelled = th.copy(), 0.0, r0, np.zeros(n)
-    ok = True
-    for _ in range(steps):
-        prev = th.copy()
-        th = th + h * t
-        for _ in range(30):
-            e, J = closure_and_jacobian(xis, th)
-            if np.linalg.norm(e) < 1e-13:
-                break
-            th = th - np.linalg.lstsq(J, e, rcond=None)[0]
-        e, J = closure_and_jacobian(xis, th)
-        res = float(np.linalg.norm(e))
-        max_res = max(max_res, res)
-        if not np.isfinite(res) or res > CLOSE_TOL:
-            ok = False
-            break
-        r, K = rank_and_kernel(J)
-        max_rank = max(max_rank, r)
-        travelled += np.abs(th - prev)
-        if K.shape[1] == 0:
-            break
-        t2 = K @ (K.T @ t)
-        t = unit(t2) if np.linalg.norm(t2) > 1e-9 else K[:, 0]
-    moved = float(np.linalg.norm(th - start))
-    finite = n - max_rank if ok and moved > 0.5 * steps * h else 0
-    locked = tuple(int(i + 1) for i in np.flatnonzero(locked0 & (travelled < 1e-9)))
-    return Measurement(n, inst, finite, max_res, locked, moved)
-
-
-@dataclass(frozen=True)
-class Verdict:
-    """Certification of one loop: measured mobilities against the expected one."""
-
-    id: str
     expected_mobility: int
-    instantaneous_mobility: int | None
-    finite_mobility: int | None
-    max_residual: float | None
+    instantaneous_mobility: int
+    finite_mobility: int
+    path_rad: float
     locked_joints: tuple[int, ...]
+    idle_pairs: tuple[tuple[int, int], ...]
+    max_residual: float
     certified: bool
-    constructible: bool
-    reason: str = ""
+    reason: str
+    paths: tuple[PathReport, ...] = field(default=(), repr=False)
 
     def to_record(self) -> dict[str, Any]:
-        """Plain-data form (the JSON schema of ``verify``)."""
+        """Plain-data summary."""
         return {
-            "id": self.id,
             "expected_mobility": self.expected_mobility,
             "instantaneous_mobility": self.instantaneous_mobility,
             "finite_mobility": self.finite_mobility,
-            "max_residual": self.max_residual,
+            "path_rad": round(self.path_rad, 6),
             "locked_joints": list(self.locked_joints),
+            "idle_pairs": [list(p) for p in self.idle_pairs],
+            "max_residual": self.max_residual,
             "certified": self.certified,
-            "constructible": self.constructible,
             "reason": self.reason,
         }
 
 
-def verify_loop(ident: str, loop: Loop, expected: int, seed: int = 0, trials: int = 3) -> Verdict:
-    """Measure ``trials`` random geometries of a loop and compare with ``expected``."""
-    rng = np.random.default_rng([seed, stable_hash(ident)])
-    insts, fins, res, locked = [], [], 0.0, set()
-    for _ in range(trials):
-        try:
-            pts, dirs = random_axes(loop, rng)
-        except NotConstructible as exc:
-            return Verdict(ident, expected, None, None, None, (), False, False, str(exc))
-        m = measure(pts, dirs, rng)
-        insts.append(m.instantaneous)
-        fins.append(m.finite)
-        res = max(res, m.max_residual)
-        locked |= set(m.locked)
-    certified = all(i == expected for i in insts) and all(f == expected for f in fins)
-    reason = "" if certified else f"instantaneous {insts}, finite {fins}, expected {expected}"
-    return Verdict(
-        ident, expected, min(insts), min(fins), res, tuple(sorted(locked)), certified, True, reason
+def moved_axes(points: Array, dirs: Array, th: Array) -> tuple[Array, Array]:
+    """Axes of the loop moved to the closed configuration ``th`` (points nearest the origin)."""
+    _, J = closure_and_jacobian(twists(points, dirs), np.asarray(th, dtype=float))
+    w, m = J[:3].T, J[3:].T
+    return np.cross(w, m), w
+
+
+def coaxial_pairs(points: Array, dirs: Array) -> set[tuple[int, int]]:
+    """Pairs of joints (numbered from 1) whose axes lie on one line."""
+    n = len(points)
+    size = max(1.0, float(np.ptp(points, axis=0).max()) if n else 1.0)
+    out = set()
+    for i in range(n):
+        for j in range(i + 1, n):
+            if np.linalg.norm(np.cross(dirs[i], dirs[j])) > COAXIAL_TOL:
+                continue
+            if np.linalg.norm(np.cross(points[j] - points[i], dirs[i])) < COAXIAL_TOL * size:
+                out.add((i + 1, j + 1))
+    return out
+
+
+def _start_directions(K: Array, rng: np.random.Generator) -> Array:
+    q, _ = np.linalg.qr(rng.normal(size=(K.shape[1], K.shape[1])))
+    out: Array = K @ q
+    return out
+
+
+def certify(
+    points: Array,
+    dirs: Array,
+    expected_mobility: int,
+    rng: np.random.Generator,
+    control: StepControl | None = None,
+) -> Certificate:
+    """Certify the mobility of a loop given by its axes at a closed configuration.
+
+    Parameters
+    ----------
+    points, dirs : (n, 3) arrays
+        A point and a direction of each joint axis, in loop order.
+    expected_mobility : int
+        The claimed mobility (for a bonding, ``n - 5``).
+    rng : numpy.random.Generator
+        Chooses the start directions.
+    control : StepControl, optional
+        Step-size control of the continuation.
+
+    Returns
+    -------
+    Certificate
+    """
+    xis = twists(points, unit(dirs))
+    n = len(xis)
+    th0 = np.zeros(n)
+    r0, K = rank_and_kernel(closure_and_jacobian(xis, th0)[1])
+    inst = n - r0
+    if inst == 0:
+        ok = expected_mobility == 0
+        why = "" if ok else f"rigid: instantaneous mobility 0, expected {expected_mobility}"
+        return Certificate(n, expected_mobility, 0, 0, 0.0, tuple(range(1, n + 1)), (), 0.0, ok, why)
+    paths = []
+    for d in _start_directions(K, rng).T:
+        p = follow_path(xis, th0, d, r0, control)
+        if not p.ok:
+            back = follow_path(xis, th0, -d, r0, control)
+            p = back if back.ok or back.turn > p.turn else p
+        paths.append(p)
+    finite = finite_mobility(inst, paths)
+    moved = np.max([p.moved for p in paths], axis=0)
+    row = np.linalg.norm(K, axis=1)
+    locked = tuple(int(i + 1) for i in np.flatnonzero((row < LOCK_TOL) & (moved < LOCK_TOL)))
+    start_pairs = coaxial_pairs(points, unit(dirs))
+    idle = start_pairs.copy()
+    for p in paths:
+        idle &= coaxial_pairs(*moved_axes(points, dirs, np.array(p.samples[-1])))
+    path_rad = min(p.turn for p in paths)
+    reasons = []
+    if not inst == finite == expected_mobility:
+        reasons.append(f"instantaneous mobility {inst}, finite {finite}, expected {expected_mobility}")
+    for k, p in enumerate(paths, 1):
+        if not p.ok:
+            reasons.append(f"path {k} stopped at {p.turn:.3g} rad: {p.stop}")
+    if locked:
+        reasons.append(f"locked joints {list(locked)}")
+    if idle:
+        reasons.append(f"idle coaxial pairs {sorted(idle)}")
+    why = "; ".join(reasons)
+    max_res = max(p.max_residual for p in paths)
+    return Certificate(
+        n,
+        expected_mobility,
+        inst,
+        finite,
+        path_rad,
+        locked,
+        tuple(sorted(idle)),
+        max_res,
+        not why,
+        why,
+        tuple(paths),
     )
 
 
-def stable_hash(text: str) -> int:
-    """A hash of a string that does not change between runs (seeds per-id random streams).
+def finite_mobility(inst: int, paths: Sequence[PathReport]) -> int:
+    """The start mobility when some path kept the start rank over :data:`FINITE_RAD`, else 0."""
+    return inst if any(p.turn >= FINITE_RAD for p in paths) else 0
 
-    >>> stable_hash("sg-1") == stable_hash("sg-1")
-    True
+
+def legs(n: int, ee_link: int, ground_link: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """The joints of the two legs from the end-effector link to the ground link.
+
+    >>> legs(7, 1, 3)
+    ((2, 3), (4, 5, 6, 7, 1))
     """
-    h = 0
-    for ch in text.encode():
-        h = (h * 131 + ch) % 2**31
-    return h
+    if ee_link == ground_link:
+        raise DomainError("the ground link must differ from the end-effector link")
+    leg1 = tuple((ee_link + k - 1) % n + 1 for k in range(1, (ground_link - ee_link) % n + 1))
+    leg2 = tuple((ground_link + k) % n + 1 for k in range((ee_link - ground_link) % n))
+    return leg1, leg2
+
+
+def kernel_samples(
+    points: Array, dirs: Array, configs: Sequence[Sequence[float]]
+) -> list[tuple[Array, Array]]:
+    """Jacobian and kernel basis at each closed configuration (for :func:`ee_dof_per_ground`)."""
+    xis = twists(points, unit(dirs))
+    out = []
+    for th in configs:
+        _, J = closure_and_jacobian(xis, np.asarray(th, dtype=float))
+        out.append((J, rank_and_kernel(J)[1]))
+    return out
+
+
+def ee_dof_per_ground(samples: Sequence[tuple[Array, Array]], ee_link: int) -> dict[int, int]:
+    """End-effector DoF relative to every ground link, from :func:`kernel_samples`."""
+    n = samples[0][0].shape[1]
+    out = {}
+    for g in range(1, n + 1):
+        if g == ee_link:
+            continue
+        leg = np.array(legs(n, ee_link, g)[0]) - 1
+        best = 0
+        for J, K in samples:
+            if K.shape[1]:
+                best = max(best, rank_and_kernel(J[:, leg] @ K[leg, :])[0])
+        out[g] = best
+    return out
+
+
+def to_witness(points: Array, dirs: Array, ee_link: int | None) -> dict[str, Any]:
+    """The witness: axes ``[px, py, pz, ux, uy, uz]`` in loop order and the ee link's joints."""
+    n = len(points)
+    u = unit(np.asarray(dirs, dtype=float))
+    axes = [
+        [float(x) for x in np.concatenate([p, d])] for p, d in zip(np.asarray(points, float), u, strict=True)
+    ]
+    out: dict[str, Any] = {"axes": axes}
+    out["ee_link"] = [ee_link, ee_link % n + 1] if ee_link is not None else None
+    return out
+
+
+def from_witness(d: Mapping[str, Any]) -> tuple[Array, Array]:
+    """Points and unit directions of a witness's axes."""
+    a = np.asarray(d["axes"], dtype=float)
+    if a.ndim != 2 or a.shape[1] != 6:
+        raise DomainError("witness axes must be rows [px, py, pz, ux, uy, uz]")
+    return a[:, :3].copy(), unit(a[:, 3:])

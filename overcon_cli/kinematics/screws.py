@@ -85,14 +85,17 @@ def closure_and_jacobian(xis: Array, th: Array) -> tuple[Array, Array]:
     Ri = np.eye(3) + np.sin(th)[:, None, None] * W + (1 - np.cos(th))[:, None, None] * (W @ W)
     c = np.cross(w, v)
     pi = c - np.einsum("nij,nj->ni", Ri, c) + w * np.einsum("ni,ni->n", w, v)[:, None] * th[:, None]
-    R, p = np.eye(3), np.zeros(3)
-    J = np.empty((6, n))
+    Rc = np.empty((n + 1, 3, 3))  # Rc[i], pc[i]: the product g_1 ... g_i (i joints)
+    pc = np.empty((n + 1, 3))
+    Rc[0], pc[0] = np.eye(3), 0.0
     for i in range(n):
-        Rw = R @ w[i]
-        J[:3, i] = Rw
-        J[3:, i] = np.cross(p, Rw) + R @ v[i]
-        p = R @ pi[i] + p
-        R = R @ Ri[i]
+        pc[i + 1] = Rc[i] @ pi[i] + pc[i]
+        Rc[i + 1] = Rc[i] @ Ri[i]
+    Rw = np.einsum("nij,nj->ni", Rc[:n], w)
+    J = np.empty((6, n))
+    J[:3] = Rw.T
+    J[3:] = (np.cross(pc[:n], Rw) + np.einsum("nij,nj->ni", Rc[:n], v)).T
+    R, p = Rc[n], pc[n]
     cth = min(1.0, max(-1.0, (R[0, 0] + R[1, 1] + R[2, 2] - 1) / 2))
     ang = float(np.arccos(cth))
     vee = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / 2

@@ -21,6 +21,7 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING
@@ -160,6 +161,32 @@ class Loop:
         cands = [tuple(s[i:] + s[:i]) for s in (seq, rev) for i in range(0, 2 * n, 2)]
         return min(cands)
 
+    def symmetries(self) -> list[dict[int, int]]:
+        """The rotations and reflections of the loop that keep every tag (as link maps).
+
+        >>> len(Loop.of(("P", 4), ("P", 3), ee_link=2, junction="x").symmetries())
+        2
+        """
+        n = self.n
+        tags = [(self.kinds[j - 1], self.link_role(j), self.link_junction(j)) for j in range(1, n + 1)]
+        out = []
+        for r in range(n):
+            for flip in (False, True):
+                # joint j -> joint f(j); link l (joints l, l+1) -> the link between f(l), f(l+1)
+                def f(j: int, r: int = r, flip: bool = flip) -> int:
+                    return (r - j) % n + 1 if flip else (j - 1 + r) % n + 1
+
+                def g(link: int, f: Callable[[int], int] = f) -> int:
+                    a, b = f(link), f(link % n + 1)
+                    return a if b == a % n + 1 else b
+
+                if all(
+                    (self.kinds[f(j) - 1], self.link_role(g(j)), self.link_junction(g(j))) == tags[j - 1]
+                    for j in range(1, n + 1)
+                ):
+                    out.append({link: g(link) for link in range(1, n + 1)})
+        return out
+
     def graph(self) -> nx.Graph:
         """The tagged networkx graph of the loop (see :mod:`overcon_cli.model.chain`)."""
         from overcon_cli.model.chain import loop_graph
@@ -174,9 +201,10 @@ class Loop:
 
     def conditions(self, style: Style, convention: str = "dh") -> tuple[str, ...]:
         """Joint-numbered axis conditions (``convention`` ``dh`` or ``paper``)."""
-        from overcon_cli.model.notation import loop_conditions
+        from overcon_cli.model.conditions import loop_conditions
+        from overcon_cli.model.notation import styled
 
-        return tuple(loop_conditions(self, style, convention))
+        return tuple(styled(c, style) for c in loop_conditions(self, convention))
 
     def with_ground(self, ground_link: int | None) -> Loop:
         """The same loop with a ground link chosen."""

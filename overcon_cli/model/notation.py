@@ -9,8 +9,6 @@ the catalog (``joint_conditions.yaml``, one template of three joints per kind an
 >>> st = Style.from_templates("ascii", {"P": "[$$$]", "S": "($$$)"}, ee="*", join="-")
 >>> Loop.of(("P", 4), ("P", 3), ee_link=2).notation(st)
 '[$$*$$]-[$$$]'
->>> block_conditions(Loop.of(("P", 4), ("P", 3)).blocks[1], 7, st, "paper")
-['alpha56 = alpha67 = 0']
 """
 
 from __future__ import annotations
@@ -23,22 +21,17 @@ from typing import TYPE_CHECKING
 from overcon_cli.model.errors import DomainError
 
 if TYPE_CHECKING:
-    from overcon_cli.model.loop import Block, Loop
+    from overcon_cli.model.loop import Loop
 
 __all__ = [
     "BlockMark",
     "Style",
-    "block_conditions",
-    "junction_conditions",
-    "link_label",
-    "loop_conditions",
     "loop_notation",
     "loop_relabelings",
     "parse_conditions",
     "relabel_conditions",
+    "styled",
 ]
-
-CONVENTIONS = ("dh", "paper")
 
 
 @dataclass(frozen=True)
@@ -70,10 +63,7 @@ class BlockMark:
         return self.open + self.joint + "".join(s + self.joint for s in seps) + self.close
 
 
-_TYPO = {
-    "ascii": {"alpha": "alpha", "sin": "S(alpha{})", "cos": "cos(alpha{})", "pi": "pi", "sq": "^2"},
-    "unicode": {"alpha": "α", "sin": "Sα{}", "cos": "Cα{}", "pi": "π", "sq": "²"},
-}
+_TYPO = {"ascii": {"alpha": "alpha", "pi": "pi"}, "unicode": {"alpha": "α", "pi": "π"}}
 
 
 @dataclass(frozen=True)
@@ -96,28 +86,6 @@ class Style:
         """A typographic symbol of this style (``alpha``, ``pi``, ...)."""
         return _TYPO[self.name][key]
 
-    def alpha(self, label: str) -> str:
-        """Twist of a link: ``alpha34`` or ``α34``."""
-        return f"{self.sym('alpha')}{label}"
-
-    def sin(self, label: str) -> str:
-        """Sine of a twist: ``S(alpha34)`` or ``Sα34``."""
-        return self.sym("sin").format(label)
-
-    def cos(self, label: str) -> str:
-        """Cosine of a twist: ``cos(alpha34)`` or ``Cα34``."""
-        return self.sym("cos").format(label)
-
-
-def link_label(i: int, j: int, n: int) -> str:
-    """Label of the link joining joints i and j (the closing link written 1n, as in α17).
-
-    >>> link_label(7, 1, 7), link_label(3, 4, 7), link_label(9, 10, 10)
-    ('17', '34', '9,10')
-    """
-    a, b = sorted((i, j))
-    return f"{a}{b}" if b < 10 else f"{a},{b}"
-
 
 def loop_notation(loop: Loop, style: Style) -> str:
     """Structural-bonding notation, blocks in loop order, the end-effector link marked."""
@@ -132,61 +100,30 @@ def loop_notation(loop: Loop, style: Style) -> str:
     return style.join.join(parts)
 
 
-def _inner_links(block: Block, n: int) -> list[str]:
-    js = block.joints
-    return [link_label(js[k], js[k + 1], n) for k in range(len(js) - 1)]
+_UNI = [
+    (re.compile(r"S\(alpha([\d,]+)\)"), r"Sα\1"),
+    (re.compile(r"cos\(alpha([\d,]+)\)"), r"Cα\1"),
+    (re.compile(r"tan\(alpha([\d,]+)\)\^2"), r"tan²α\1"),
+    (re.compile(r"sqrt\("), "√("),
+    (re.compile(r"alpha"), "α"),
+    (re.compile(r"\^2"), "²"),
+    (re.compile(r"\bpi\b"), "π"),
+    (re.compile(r"(?<=\w|\))\*(?=\w|\()"), "·"),
+]
 
 
-def block_conditions(block: Block, n: int, style: Style, convention: str) -> list[str]:
-    """Conditions a block imposes on its own joints.
+def styled(condition: str, style: Style) -> str:
+    """A condition written in ASCII (``alpha34``, ``S(alpha12)``) in the style's typography.
 
-    ``paper``: the form of Table 5 (an S block writes equal offsets ``d1 = d2 = d3``). ``dh``:
-    standard Denavit-Hartenberg, sufficient to build the block (an S block's interior offsets
-    are zero, its end offsets free).
+    >>> st = Style("unicode", {}, "•", "-")
+    >>> styled("a12/S(alpha12) = a23/S(alpha23)", st), styled("d3*cos(alpha34) + d1 = 0", st)
+    ('a12/Sα12 = a23/Sα23', 'd3·Cα34 + d1 = 0')
     """
-    links = _inner_links(block, n)
-    ds = [f"d{j}" for j in block.joints]
-    out: list[str] = []
-    if block.kind == "P":
-        out.append(" = ".join(style.alpha(lk) for lk in links) + " = 0")
-    elif block.kind == "S":
-        out.append(" = ".join(f"a{lk}" for lk in links) + " = 0")
-        if convention == "paper":
-            out.append(" = ".join(ds))
-        elif len(ds) > 2:
-            out.append(" = ".join(ds[1:-1]) + " = 0")
-    elif block.kind == "L":
-        if len(links) > 1:
-            out.append(" = ".join(f"a{lk}/{style.sin(lk)}" for lk in links))
-        out.append(" = ".join(ds) + " = 0")
-    elif block.kind == "T":
-        out.append(" = ".join(style.alpha(lk) for lk in links) + f" = {style.sym('pi')}/2")
-        if len(links) > 1:
-            out.append(" = ".join(f"a{lk}" for lk in links))
-        out.append(" = ".join(ds) + " = 0")
-    return out
-
-
-def junction_conditions(loop: Loop, style: Style, convention: str) -> list[str]:
-    """Conditions between the two blocks (equal twists P-P, equal lengths S-S, or none)."""
-    if len(loop.blocks) != 2 or loop.junction in ("none", ""):
-        return []
-    a, b = loop.blocks
-    n = loop.n
-    links = [link_label(a.joints[-1], b.joints[0], n), link_label(b.joints[-1], a.joints[0], n)]
-    if loop.junction == "equal-twist":
-        return [f"{style.alpha(links[0])} = {style.alpha(links[1])}"]
-    if loop.junction == "equal-length":
-        return [f"a{links[0]} = a{links[1]}"]
-    return []
-
-
-def loop_conditions(loop: Loop, style: Style, convention: str = "paper") -> list[str]:
-    """All joint-numbered conditions of a loop: block conditions, then junction conditions."""
-    if convention not in CONVENTIONS:
-        raise DomainError(f"unknown convention {convention!r} (known: {', '.join(CONVENTIONS)})")
-    out = [c for b in loop.blocks for c in block_conditions(b, loop.n, style, convention)]
-    return out + junction_conditions(loop, style, convention)
+    if style.name == "ascii":
+        return condition
+    for pat, rep in _UNI:
+        condition = pat.sub(rep, condition)
+    return condition
 
 
 # ---------------------------------------------------------------------- parsing / comparing

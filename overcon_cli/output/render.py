@@ -67,11 +67,14 @@ def write_table(report: Report, out: IO[str]) -> None:
                 justify=c.justify,  # type: ignore[arg-type]
                 width=w,
                 no_wrap=True,
-                overflow="ignore",
+                overflow="fold",
             )
         for row in cells:
             rt.add_row(
-                *(Text(wrap_cell(x, c.wrap, w)) for x, c, w in zip(row, t.columns, widths, strict=True))
+                *(
+                    Text(wrap_cell(x, c.wrap, w), justify=c.justify)  # type: ignore[arg-type]
+                    for x, c, w in zip(row, t.columns, widths, strict=True)
+                )
             )
         wide = _console(out, screen or 10_000)
         wide.print(Text(t.title, style="bold"), crop=False)

@@ -7,20 +7,31 @@ tables people read.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import IO, TYPE_CHECKING, Any
 
+from overcon_cli.output.batch import BatchWriter, Case
 from overcon_cli.output.report import Column, Report, Table
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog
+    from overcon_cli.design.catalogue import Catalogue, Certification
     from overcon_cli.design.compare import Comparison
-    from overcon_cli.design.enumeration import Enumeration
-    from overcon_cli.design.legs import GroundChoice
+    from overcon_cli.design.enumeration import Bonding, Enumeration
     from overcon_cli.design.rrrs_check import CheckResult
-    from overcon_cli.kinematics.certify import Verdict
+    from overcon_cli.design.verification import Job
     from overcon_cli.model.mobility import DesignStep
 
-__all__ = ["catalog_entry", "catalog_list", "check_rrrs", "design_step", "enumeration", "verification"]
+__all__ = [
+    "add_verdict",
+    "bonding_record",
+    "catalog_entry",
+    "catalog_list",
+    "check_rrrs",
+    "comparison_lines",
+    "design_step",
+    "enumeration",
+    "verification_writer",
+]
 
 _STEP_LABELS = {
     "lambda": "lambda",
@@ -80,51 +91,124 @@ def design_step(step: DesignStep) -> Report:
     )
 
 
+def _groups_label(b: Bonding) -> str:
+    return ", ".join(g.source.removeprefix("Table ") for g in b.groups)
+
+
+def bonding_record(b: Bonding, c: Certification, with_grounds: bool) -> dict[str, Any]:
+    """A bonding's record with what its certification says (the ``enumerate`` item)."""
+    rec = b.to_record()
+    rec.update(
+        certified=c.certified,
+        reason=c.reason or None,
+        ee_dof=c.ee_dof,
+        path_rad=c.certificate.get("path_rad"),
+    )
+    if with_grounds:
+        rec["ground_choices"] = [g.to_record() for g in c.ground_choices]
+    return rec
+
+
 def enumeration(
-    res: Enumeration,
+    catalogue: Catalogue,
+    listed: Sequence[Bonding],
     comps: Sequence[Comparison],
-    grounds: Mapping[str, Sequence[GroundChoice]],
+    with_grounds: bool = False,
+    include_uncertified: bool = False,
 ) -> Report:
     """Bondings per M and column, then the counts with the published figures beside them."""
-    record = res.to_record()
-    record["paper"] = [c.to_record() for c in comps]
-    if grounds:
-        for rec in record["bondings"]:
-            rec["ground_choices"] = [g.to_record() for g in grounds[rec["id"]]]
+    res, certs = catalogue.enumeration, catalogue.certifications
+    items = [bonding_record(b, certs[b.id], with_grounds) for b in listed]
+    counts = _listed_counts(listed, res.mobilities)
+    uncertified = sum(1 for b in res.bondings if not certs[b.id].certified)
+    record = {
+        "bondings": items,
+        "counts": {str(m): row for m, row in counts.items()},
+        "total": len(listed),
+        "ee_full": {str(m): _ee_full(listed, certs, m) for m in res.mobilities},
+        "rule": {
+            "candidates": res.candidates,
+            "distinct": res.total,
+            "uncertified": uncertified,
+            "rejected": res.rejected,
+        },
+        "paper": [c.to_record() for c in comps],
+    }
     cols = [
         Column("id"),
         Column("group"),
         Column("bonding", kind="notation"),
         Column("ee link"),
-        Column("conditions", wrap="items", kind="conditions"),
+        Column("ee DoF", justify="right"),
+        Column("conditions (DH)", wrap="items", kind="conditions"),
     ]
+    if include_uncertified:
+        cols.insert(5, Column("certified", wrap="words"))
     tables = []
-    for m in res.counts:
-        for table, col in sorted({(b.table, b.group.column) for b in res.bondings if b.mobility == m}):
+    for m in res.mobilities:
+        for table, col in sorted({(b.table, b.group.column) for b in listed if b.mobility == m}):
+            group_rows = [b for b in listed if b.mobility == m and (b.table, b.group.column) == (table, col)]
             rows: list[list[Any]] = []
-            for b in res.bondings:
-                if b.mobility == m and (b.table, b.group.column) == (table, col):
-                    rows.append(
-                        [
-                            b.id,
-                            b.group.source.removeprefix("Table "),
-                            b.notation("unicode"),
-                            f"{b.ee_link[0]}-{b.ee_link[1]}",
-                            "; ".join(b.conditions("unicode")),
-                        ]
-                    )
-                    rows += [
-                        ["", "", f"  ground {g.ground}", "", g.describe()] for g in grounds.get(b.id, ())
-                    ]
-            n = sum(1 for b in res.bondings if b.mobility == m and (b.table, b.group.column) == (table, col))
-            tables.append(Table(f"M = {m}, Table {table}{col}: {n} bonding(s)", cols, rows))
-    tables.append(_counts(res, comps))
+            for b in group_rows:
+                c = certs[b.id]
+                row: list[Any] = [
+                    b.id,
+                    _groups_label(b),
+                    b.notation("unicode"),
+                    f"{b.ee_link[0]}-{b.ee_link[1]}",
+                    c.ee_dof if c.ee_dof is not None else "-",
+                    "; ".join(b.conditions("unicode")),
+                ]
+                if include_uncertified:
+                    row.insert(5, "yes" if c.certified else f"no: {c.reason}")
+                rows.append(row)
+                if with_grounds:
+                    for g in c.ground_choices:
+                        sub = ["", "", f"  ground {g.ground}", "", g.ee_dof, g.describe()]
+                        if include_uncertified:
+                            sub.insert(5, "")
+                        rows.append(sub)
+            tables.append(Table(f"M = {m}, Table {table}{col}: {len(group_rows)} bonding(s)", cols, rows))
+    tables.append(_counts(counts, comps, res, uncertified, len(listed)))
+    tables.append(_ee_table(listed, certs, res.mobilities))
     notes = [
         f"differs from the paper: Table {c.table} {c.what}: computed {c.computed}, published {c.published}"
         for c in comps
         if not c.agrees
     ]
-    return Report(record, tables, notes, items=record["bondings"])
+    return Report(record, tables, notes, items=items)
+
+
+def _listed_counts(listed: Sequence[Bonding], ms: Sequence[int]) -> dict[int, dict[str, int]]:
+    mixed = len({b.table for b in listed}) > 1
+    out: dict[int, dict[str, int]] = {}
+    for m in ms:
+        row: dict[str, int] = {}
+        for b in listed:
+            if b.mobility == m:
+                key = f"{b.table}{b.group.column}" if mixed else b.group.column
+                row[key] = row.get(key, 0) + 1
+        out[m] = dict(sorted(row.items())) | {"total": sum(row.values())}
+    return out
+
+
+def _ee_full(listed: Sequence[Bonding], certs: Mapping[str, Certification], m: int) -> dict[str, int]:
+    mine = [b for b in listed if b.mobility == m]
+    return {"bondings": len(mine), "ee_full": sum(1 for b in mine if certs[b.id].ee_dof == m)}
+
+
+def _ee_table(listed: Sequence[Bonding], certs: Mapping[str, Certification], ms: Sequence[int]) -> Table:
+    rows = []
+    for m in ms:
+        e = _ee_full(listed, certs, m)
+        rows.append([m, e["bondings"], e["ee_full"], e["bondings"] - e["ee_full"]])
+    cols = [
+        Column("M"),
+        Column("bondings", justify="right"),
+        Column("ee gets M DoF", justify="right"),
+        Column("never", justify="right"),
+    ]
+    return Table("End-effector DoF (best ground link, on the witness geometry)", cols, rows)
 
 
 def comparison_lines(comps: Sequence[Comparison], classes: Sequence[str], published: set[str]) -> list[str]:
@@ -140,22 +224,29 @@ def comparison_lines(comps: Sequence[Comparison], classes: Sequence[str], publis
     return out
 
 
-def _counts(res: Enumeration, comps: Sequence[Comparison]) -> Table:
+def _counts(
+    counts: Mapping[int, Mapping[str, int]],
+    comps: Sequence[Comparison],
+    res: Enumeration,
+    uncertified: int,
+    total: int,
+) -> Table:
     published = {c.what: c.published for c in comps}
-    keys = sorted({k for row in res.counts.values() for k in row if k != "total"})
+    keys = sorted({k for row in counts.values() for k in row if k != "total"})
     header = [Column("M"), *(Column(k, justify="right") for k in keys), Column("total", justify="right")]
-    show_pub = bool(comps)
+    show_pub = bool(comps) and len({b.group.cls for b in res.bondings}) == 1
     if show_pub:
         header.append(Column(f"Table {comps[0].table}", justify="right"))
     rows: list[list[Any]] = []
-    for m, row in res.counts.items():
+    for m, row in counts.items():
         r: list[Any] = [m, *(row.get(k, 0) for k in keys), row["total"]]
         rows.append(r + ([published.get(f"M = {m}")] if show_pub else []))
-    total: list[Any] = ["all", *(sum(r.get(k, 0) for r in res.counts.values()) for k in keys), res.total]
-    rows.append(total + ([published.get("total")] if show_pub else []))
-    title = "Structural bondings (computed" + ("; published beside)" if show_pub else ")")
-    caption = f"{res.candidates} candidates; rejected: " + ", ".join(
-        f"{k} {v}" for k, v in res.rejected.items()
+    all_row: list[Any] = ["all", *(sum(r.get(k, 0) for r in counts.values()) for k in keys), total]
+    rows.append(all_row + ([published.get("total")] if show_pub else []))
+    title = "Certified bondings (computed" + ("; published beside)" if show_pub else ")")
+    caption = (
+        f"{res.candidates} candidates of the rule, {res.total} distinct, {uncertified} not certified; "
+        "rejected: " + ", ".join(f"{k} {v}" for k, v in res.rejected.items())
     )
     return Table(title, header, rows, caption)
 
@@ -196,37 +287,112 @@ def check_rrrs(results: Sequence[CheckResult], samples: int, tol: float) -> Repo
     return Report(records, [table], items=records)
 
 
-def verification(verdicts: Sequence[Verdict], seed: int, trials: int) -> Report:
-    """One row per certified loop."""
-    rows = [
-        [
-            v.id,
-            v.expected_mobility,
-            v.instantaneous_mobility,
-            v.finite_mobility,
-            "-" if v.max_residual is None else f"{v.max_residual:.1e}",
-            " ".join(map(str, v.locked_joints)) or "-",
-            "yes" if v.certified else "NO",
-            v.reason,
-        ]
-        for v in verdicts
-    ]
-    ok = sum(v.certified for v in verdicts)
-    cols = [
-        Column("id"),
-        Column("expected", justify="right"),
-        Column("instantaneous", justify="right"),
-        Column("finite", justify="right"),
-        Column("max residual", justify="right"),
-        Column("locked"),
-        Column("certified"),
-        Column("note", wrap="items"),
-    ]
-    table = Table(
+_VERIFY_COLUMNS = [
+    Column("id"),
+    Column("kind"),
+    Column("expected", justify="right"),
+    Column("inst.", justify="right"),
+    Column("finite", justify="right"),
+    Column("path rad", justify="right"),
+    Column("ee DoF", justify="right"),
+    Column("certified"),
+    Column("note", wrap="words"),
+]
+
+
+def verification_writer(fmt: str, out: IO[str], seed: int, trials: int, run: dict[str, Any]) -> BatchWriter:
+    """The streaming writer of ``verify``."""
+    return BatchWriter(
+        fmt,
+        out,
         "Mobility certification",
-        cols,
-        rows,
-        f"{ok}/{len(verdicts)} certified; seed {seed}, {trials} trial(s) each",
+        _VERIFY_COLUMNS,
+        suite="verify",
+        caption=f"seed {seed}, {trials} geometr{'y' if trials == 1 else 'ies'} per loop",
+        run=run,
     )
-    records = [v.to_record() for v in verdicts]
-    return Report(records, [table], items=records)
+
+
+def add_verdict(writer: BatchWriter, job: Job, c: Certification) -> None:
+    """Write one ``verify`` result: record, table row, CI test case."""
+    rec = {**c.to_record(), **job.describe(), "error": None}
+    cert = c.certificate
+    path = cert.get("path_rad")
+    row = [
+        c.bonding,
+        job.kind,
+        job.expected,
+        cert.get("instantaneous_mobility", "-"),
+        cert.get("finite_mobility", "-"),
+        f"{path:.2f}" if isinstance(path, float) else "-",
+        c.ee_dof if c.ee_dof is not None else "-",
+        "yes" if c.certified else "NO",
+        c.reason,
+    ]
+    case = Case(c.bonding, "pass" if c.certified else "failure", c.reason or "certified")
+    writer.add(rec, row, case)
+
+
+def bonding_detail(b: Bonding, c: Certification) -> Report:
+    """Everything ``show`` says about a bonding: identity, conditions, ground choices, witness."""
+    rec = {**b.to_record(), "certification": c.to_record()}
+    cert = c.certificate
+    kv: list[list[Any]] = [
+        ["groups", "; ".join(f"{g.id} ({g.source}, {g.name})" for g in b.groups)],
+        ["class, table", f"{b.group.cls}, Table {b.table}{b.group.column}"],
+        ["mobility M", b.mobility],
+        ["joints n", b.n],
+        ["blocks", "; ".join(f"{bl.kind} joints {bl.joints[0]}-{bl.joints[-1]}" for bl in b.blocks)],
+        ["end-effector link", f"{b.ee_link[0]}-{b.ee_link[1]}"],
+        ["notation", f"{b.notation('unicode')}   {b.notation('ascii')}"],
+        [
+            "relation",
+            f"{b.relation.id}: {b.relation.sentence}" if b.relation else "none (no relation builds it)",
+        ],
+        ["certified", "yes" if c.certified else f"no: {c.reason}"],
+        [
+            "mobility measured",
+            f"instantaneous {cert.get('instantaneous_mobility', '-')}, "
+            f"finite {cert.get('finite_mobility', '-')}, path {cert.get('path_rad', '-')} rad",
+        ],
+        ["end-effector DoF", "-" if c.ee_dof is None else f"{c.ee_dof} (best ground link)"],
+    ]
+    tables = [Table(f"Bonding {b.id}", [Column("key"), Column("value", wrap="words")], kv)]
+    conds = [[i + 1, "dh", x] for i, x in enumerate(b.conditions("unicode", "dh"))]
+    conds += [[i + 1, "paper", x] for i, x in enumerate(b.conditions("unicode", "paper"))]
+    tables.append(
+        Table(
+            "Joint-numbered conditions",
+            [Column("#", justify="right"), Column("convention"), Column("condition", kind="conditions")],
+            conds,
+        )
+    )
+    if c.ground_choices:
+        rows = [
+            [
+                g.ground,
+                " ".join(map(str, g.legs[0])),
+                "yes" if g.redundant[0] else "no",
+                " ".join(map(str, g.legs[1])),
+                "yes" if g.redundant[1] else "no",
+                g.ee_dof,
+            ]
+            for g in c.ground_choices
+        ]
+        cols = [
+            Column("ground link", justify="right"),
+            Column("leg 1"),
+            Column("self-motion"),
+            Column("leg 2"),
+            Column("self-motion"),
+            Column("ee DoF", justify="right"),
+        ]
+        tables.append(Table("Ground choices (up to the loop's symmetries)", cols, rows))
+    if c.witness:
+        rows = [[i + 1, *(f"{x:.6f}" for x in ax)] for i, ax in enumerate(c.witness["axes"])]
+        cols = [
+            Column("joint", justify="right"),
+            *(Column(h, justify="right") for h in ("px", "py", "pz", "ux", "uy", "uz")),
+        ]
+        tables.append(Table("Witness geometry (axes at a closed configuration)", cols, rows))
+    return Report(rec, tables, items=[rec])

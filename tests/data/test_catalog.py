@@ -47,15 +47,33 @@ def _edit(path, old, new):
         ("structural_groups.yaml", "  - id: sg-2\n", "  - id: sg-1\n", "duplicate id"),
         (
             "structural_groups.yaml",
-            '    junction: none\n    dh: ["a12 = 0"',
-            '    dh: ["a12 = 0"',
-            "key 'junction': missing required key",
+            '    relations: [sp-equal-height]\n    printed: ["a12 = 0"',
+            '    printed: ["a12 = 0"',
+            "key 'relations': missing required key",
+        ),
+        (
+            "structural_groups.yaml",
+            "    relations: [ss-centre-distance]",
+            "    relations: [pp-equal-twist]",
+            "not the group's blocks",
+        ),
+        (
+            "structural_groups.yaml",
+            "    relations: [ss-centre-distance]",
+            "    relations: [s-point-on-bennett-axis4]",
+            "linear-angular relation",
+        ),
+        (
+            "relations.yaml",
+            "  - id: pp-equal-twist",
+            "  - id: pp-no-code",
+            "no construction or DH conditions",
         ),
         ("end_effector_chains.yaml", "sum_f: 2, me: 7", "sum_f: 2, me: 8", "Eq. 34"),
         (
             "structural_groups.yaml",
-            "{kind: P, joints: [3, 4, 5]}]\n    junction: none",
-            "{kind: P, joints: [3, 4, 5, 6]}]\n    junction: none",
+            "{kind: P, joints: [3, 4, 5]}]\n    relations: [sp-equal-height]",
+            "{kind: P, joints: [3, 4, 5, 6]}]\n    relations: [sp-equal-height]",
             "Eq. 30",
         ),
         (
@@ -100,10 +118,12 @@ def test_catalog_list_json(runner):
     res = runner.invoke(cli, ["catalog", "list", "--format", "json"])
     assert res.exit_code == 0
     data = json.loads(res.stdout)
+    assert data.pop("run")["tool"] == "overcon"
     sizes = {k: len(v) for k, v in data.items()}
     assert sizes == {
         "bonding_rule": 1,
         "joint_conditions": 5,
+        "relations": 8,
         "angular_conditions": 4,
         "linear_angular_conditions": 8,
         "structural_groups": 14,

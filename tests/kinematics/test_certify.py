@@ -3,93 +3,131 @@ import json
 import numpy as np
 import pytest
 
-from overcon_cli.cli import cli
-from overcon_cli.kinematics.certify import measure, verify_loop
+from overcon_cli.kinematics import certify as cert
 from overcon_cli.kinematics.geometry import random_axes
 from overcon_cli.kinematics.screws import screw_rank
 from overcon_cli.model.loop import Loop
-
-_loop = Loop.of
-verify_blocks = verify_loop
+from tests.support import witness_oracle as oracle
 
 
-@pytest.mark.parametrize("a,b", [("P", "S"), ("S", "S"), ("P", "P"), ("S", "P")])
-def test_two_block_is_locked(a, b):
+def shaky_6r(seed):
+    """Six random axes all meeting the z-axis: a wrench along z is reciprocal to every screw
+    (rank 5 at this pose), but a generic 6R loop is rigid."""
+    rng = np.random.default_rng(seed)
+    pts = np.zeros((6, 3))
+    pts[:, 2] = rng.uniform(-1, 1, 6)
+    return pts, rng.normal(size=(6, 3))
+
+
+def assert_shaky_rejected(c):
+    assert c.instantaneous_mobility == 1
+    assert c.finite_mobility == 0
+    assert not c.certified
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_shaky_loop_instantaneous_one_finite_zero(seed):
+    pts, dirs = shaky_6r(seed)
+    assert_shaky_rejected(cert.certify(pts, dirs, 1, np.random.default_rng(seed)))
+    assert not oracle.check(cert.to_witness(pts, dirs, 1)).ok
+
+
+def test_mutant_finite_equals_instantaneous_is_caught(monkeypatch):
+    """The shaky test is what stops 'finite mobility := instantaneous mobility'."""
+    monkeypatch.setattr(cert, "finite_mobility", lambda inst, paths: inst)
+    pts, dirs = shaky_6r(0)
+    with pytest.raises(AssertionError):
+        assert_shaky_rejected(cert.certify(pts, dirs, 1, np.random.default_rng(0)))
+
+
+def test_generic_7r_moves_and_generic_6r_is_rigid():
     rng = np.random.default_rng(3)
-    pts, dirs = random_axes(_loop((a, 5), (b, 2)), rng)
-    m = measure(pts, dirs, rng)
-    assert set(m.locked) == {6, 7}
+    c7 = cert.certify(rng.normal(size=(7, 3)), rng.normal(size=(7, 3)), 1, rng)
+    assert c7.certified and c7.path_rad >= 1
+    c6 = cert.certify(rng.normal(size=(6, 3)), rng.normal(size=(6, 3)), 0, rng)
+    assert c6.certified and c6.instantaneous_mobility == 0
+
+
+def test_rank_change_at_a_bifurcation_is_reported():
+    pts = np.zeros((4, 3))
+    pts[:, 0] = [0.0, 1.0, 0.5, -0.5]  # four parallel axes in one plane: a flat parallelogram
+    c = cert.certify(pts, np.tile([0.0, 0.0, 1.0], (4, 1)), 1, np.random.default_rng(0))
+    assert c.instantaneous_mobility == 2 and c.finite_mobility == 0 and not c.certified
+    assert "rank 2 -> 3" in c.reason
+
+
+@pytest.mark.parametrize("spec", [(("P", 2), ("S", 5)), (("S", 2), ("P", 5)), (("S", 5), ("S", 2))])
+def test_two_joint_block_is_locked(spec):
+    rng = np.random.default_rng(5)
+    loop = Loop.of(*spec)
+    pts, dirs = random_axes(loop, rng)
+    c = cert.certify(pts, dirs, 2, rng)
+    two = next(b for b in loop.blocks if b.size == 2)
+    assert set(c.locked_joints) == set(two.joints) and not c.certified
+    assert set(oracle.check(cert.to_witness(pts, dirs, 4)).locked) == set(two.joints)
 
 
 @pytest.mark.parametrize(
-    "a,b,sa,sb", [("P", "S", 3, 3), ("S", "S", 4, 5), ("P", "P", 6, 3), ("S", "P", 3, 6)]
+    "spec", [(("P", 3), ("S", 3)), (("S", 4), ("S", 5)), (("P", 6), ("P", 3)), (("S", 3), ("P", 6))]
 )
-def test_blocks_3_to_6_move_fully(a, b, sa, sb):
-    v = verify_blocks("x", _loop((a, sa), (b, sb)), expected=sa + sb - 5, trials=2)
-    assert v.certified and v.locked_joints == ()
+def test_blocks_of_3_to_6_move_with_every_joint(spec):
+    rng = np.random.default_rng(2)
+    loop = Loop.of(*spec)
+    pts, dirs = random_axes(loop, rng)
+    c = cert.certify(pts, dirs, loop.n - 5, rng)
+    assert c.certified and c.locked_joints == () and c.path_rad >= 1.0
+    assert len(c.paths) == loop.n - 5
 
 
-def test_alternating_blocks_drop_mobility():
-    blocks = _loop(("P", 3), ("S", 3), ("P", 3), ("S", 3))
-    v = verify_blocks("alt", blocks, expected=12 - 5, trials=2)
-    assert not v.certified and v.instantaneous_mobility < 7
+def test_alternating_blocks_drop_the_mobility():
+    rng = np.random.default_rng(4)
+    pts, dirs = random_axes(Loop.of(("P", 3), ("S", 3), ("P", 3), ("S", 3)), rng)
+    assert not cert.certify(pts, dirs, 12 - 5, rng).certified
 
 
-def test_independent_screw_rank_from_printed_conditions(cat):
-    """Build loops from the printed joint conditions of Table 9.2 directly and count screws."""
-    rng = np.random.default_rng(7)
-    centre, u = rng.normal(size=3), np.array([0.0, 0.0, 1.0])
-    dirs = [d / np.linalg.norm(d) for d in rng.normal(size=(4, 3))] + [u] * 5  # a12=a23=a34=0, alpha56..89=0
-    pts = [centre] * 4 + list(rng.normal(size=(5, 3)))
-    assert screw_rank(np.array(pts), np.array(dirs)) == 5  # 9 joints - 5 = M = 4
+def test_an_idle_coaxial_pair_is_not_a_mobility():
+    """Two consecutive coaxial hinges counter-rotate without moving anything: not a mechanism."""
+    rng = np.random.default_rng(8)
+    pts, dirs = random_axes(Loop.of(("S", 3), ("S", 3)), rng)
+    pts = np.vstack([pts, pts[5]])
+    dirs = np.vstack([dirs, dirs[5]])  # joint 7 on joint 6's axis
+    c = cert.certify(pts, dirs, 2, rng)
+    assert (6, 7) in c.idle_pairs and not c.certified
 
 
-def test_cli_verify(runner):
-    res = runner.invoke(cli, ["verify", "--mobility", "2", "--format", "json"])
-    d = json.loads(res.stdout)
-    assert res.exit_code == 0 and len(d) == 12 and all(x["certified"] for x in d)
-    assert {
-        "id",
-        "expected_mobility",
-        "instantaneous_mobility",
-        "finite_mobility",
-        "max_residual",
-        "locked_joints",
-        "certified",
-    } <= set(d[0])
-    assert runner.invoke(cli, ["verify", "--example", "9.2"]).exit_code == 0
-    res = runner.invoke(cli, ["verify", "--group", "3", "--format", "json"])
-    assert res.exit_code == 0 and json.loads(res.stdout)[0]["finite_mobility"] == 0
-    res = runner.invoke(cli, ["verify", "--group", "13", "--format", "json"])
-    assert res.exit_code == 1 and json.loads(res.stdout)[0]["constructible"] is False
-    assert runner.invoke(cli, ["verify", "--example", "9.9"]).exit_code == 2
+def test_witness_round_trip_and_moved_witness():
+    rng = np.random.default_rng(1)
+    pts, dirs = random_axes(Loop.of(("S", 4), ("S", 4)), rng)
+    c = cert.certify(pts, dirs, 3, rng)
+    w = json.loads(json.dumps(cert.to_witness(pts, dirs, 2)))
+    assert w["ee_link"] == [2, 3] and len(w["axes"]) == 8
+    p2, d2 = cert.from_witness(w)
+    assert np.allclose(p2, pts) and np.allclose(np.linalg.norm(d2, axis=1), 1)
+    moved = cert.moved_axes(pts, dirs, np.array(c.paths[0].samples[-1]))
+    assert cert.certify(*moved, 3, np.random.default_rng(2)).certified
 
 
-def _shaky_6r(rng):
-    """Six random axes all meeting the z-axis: the screws have rank 5 at this pose (a wrench
-    along z is reciprocal to every one), but a generic 6R loop is rigid."""
-    zs = rng.uniform(-1, 1, size=6)
-    pts = np.stack([np.zeros(6), np.zeros(6), zs], axis=1)
-    dirs = rng.normal(size=(6, 3))
-    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
-    return pts, dirs
+def test_ee_dof_is_the_rank_of_the_leg_twists_over_the_kernel():
+    """An independent finite-difference rank agrees on every ground link."""
+    rng = np.random.default_rng(9)
+    loop = Loop.of(("P", 6), ("P", 3), ee_link=1)
+    pts, dirs = random_axes(loop, rng)
+    per = cert.ee_dof_per_ground(cert.kernel_samples(pts, dirs, [np.zeros(9)]), 1)
+    w = cert.to_witness(pts, dirs, 1)
+    assert per == oracle.ee_dof_all(oracle.loop_of(w), 1, [np.zeros(9)])
+    assert per[4] == 3  # leg (1 9 8 7 6 5) holds 3 joints of each P block: one self-motion
 
 
-def test_shaky_loop_instantaneous_one_finite_zero():
-    """A loop that is only infinitesimally mobile must not be called mobile."""
-    rng = np.random.default_rng(11)
-    pts, dirs = _shaky_6r(rng)
-    m = measure(pts, dirs, rng)
-    assert m.instantaneous == 1
-    assert m.finite == 0
+def test_legs_cover_the_loop():
+    for n in range(5, 11):
+        for ee in range(1, n + 1):
+            for g in range(1, n + 1):
+                if g != ee:
+                    a, b = cert.legs(n, ee, g)
+                    assert sorted(a + b) == list(range(1, n + 1))
 
 
-def test_verify_loop_uses_finite_mobility(monkeypatch):
-    """verify_loop certifies on the finite mobility: a geometry that is only shaky fails."""
-    from overcon_cli.kinematics import certify
-
-    rng = np.random.default_rng(12)
-    shaky = _shaky_6r(rng)
-    monkeypatch.setattr(certify, "random_axes", lambda loop, rng: shaky)
-    v = certify.verify_loop("shaky", Loop.of(("S", 3), ("S", 3)), expected=1, trials=1)
-    assert v.instantaneous_mobility == 1 and v.finite_mobility == 0 and not v.certified
+def test_screw_rank_of_parallel_axes_is_three():
+    rng = np.random.default_rng(0)
+    pts = rng.normal(size=(5, 3))
+    assert screw_rank(pts, np.tile([0.0, 0.0, 1.0], (5, 1))) == 3

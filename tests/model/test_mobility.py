@@ -30,7 +30,9 @@ def test_lambda_out_of_range(bad):
 
 def test_cli_mobility(runner):
     res = runner.invoke(cli, ["mobility", "--lambda", "5", "--loops", "1", "--format", "json"])
-    assert res.exit_code == 0 and json.loads(res.stdout) == {
+    data = json.loads(res.stdout)
+    assert res.exit_code == 0 and data.pop("run")["tool"] == "overcon"
+    assert data == {
         "lambda": 5,
         "loops": 1,
         "d": 1,

@@ -6,7 +6,7 @@ from overcon_cli.model.notation import BlockMark, Style
 
 
 def test_paper_style_conditions_of_table_5_1(cat):
-    loop = Loop(cat.group("sg-1").blocks, junction="equal-length")
+    loop = Loop(cat.group("sg-1").blocks, junction="ss-centre-distance")
     conds = loop.conditions(cat.style("ascii"), "paper")
     assert conds == ("a12 = a23 = 0", "d1 = d2 = d3", "a45 = 0", "d4 = d5", "a34 = a15")
 

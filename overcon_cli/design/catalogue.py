@@ -1,0 +1,354 @@
+"""The certified catalogue: every candidate bonding built, certified and given its end-effector DoF.
+
+For each candidate the loop is built under its relation (:mod:`overcon_cli.kinematics.relations`)
+on seeded random geometry and certified (:func:`overcon_cli.kinematics.certify.certify`): the
+mobility must be n - 5 along at least 1 rad of motion with no locked joint and no idle pair. A
+candidate no relation covers is built from its printed block conditions and measured, so its
+reason says what it does instead. Every certified bonding keeps its witness geometry, and for each
+ground link (up to the loop's symmetries) the two legs, whether a leg has a self-motion, and the
+end effector's DoF.
+
+>>> from overcon_cli.data.catalog import load_catalog
+>>> from overcon_cli.design.enumeration import enumerate_bondings
+>>> res = enumerate_bondings(load_catalog(), [2], ["angular"])
+>>> cat = build_catalogue(res, use_cache=False)
+>>> len(cat.listed()), cat.certifications[res.bondings[0].id].certified
+(12, True)
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from overcon_cli import __version__
+from overcon_cli.data.cache import cache_for
+from overcon_cli.design.enumeration import NO_RELATION, Bonding, Enumeration
+from overcon_cli.kinematics.certify import (
+    Certificate,
+    certify,
+    ee_dof_per_ground,
+    kernel_samples,
+    legs,
+    to_witness,
+)
+from overcon_cli.kinematics.relations import build
+from overcon_cli.kinematics.screws import Array, screw_rank
+
+if TYPE_CHECKING:
+    from overcon_cli.model.loop import Loop
+
+__all__ = [
+    "ENGINE",
+    "Catalogue",
+    "Certification",
+    "GroundChoice",
+    "build_catalogue",
+    "certify_bonding",
+    "certify_loop",
+    "stable_hash",
+]
+
+ENGINE = "cert-2"  # bump when the certification changes, so cached results are not reused
+
+
+def stable_hash(text: str) -> int:
+    """A hash of a string that does not change between runs (seeds per-shape random streams).
+
+    >>> stable_hash("sg-1") == stable_hash("sg-1")
+    True
+    """
+    h = 0
+    for ch in text.encode():
+        h = (h * 131 + ch) % 2**31
+    return h
+
+
+@dataclass(frozen=True)
+class GroundChoice:
+    """A ground link, its two legs, whether each leg has a self-motion, and the ee DoF."""
+
+    ground: int
+    legs: tuple[tuple[int, ...], tuple[int, ...]]
+    redundant: tuple[bool, bool]
+    ee_dof: int
+
+    def to_record(self) -> dict[str, Any]:
+        """Plain-data form."""
+        return {
+            "ground_link": self.ground,
+            "legs": [list(leg) for leg in self.legs],
+            "leg_redundant": list(self.redundant),
+            "ee_dof": self.ee_dof,
+        }
+
+    @classmethod
+    def from_record(cls, d: Mapping[str, Any]) -> GroundChoice:
+        """Inverse of :meth:`to_record`."""
+        lg = d["legs"]
+        return cls(
+            int(d["ground_link"]),
+            (tuple(lg[0]), tuple(lg[1])),
+            (bool(d["leg_redundant"][0]), bool(d["leg_redundant"][1])),
+            int(d["ee_dof"]),
+        )
+
+    def describe(self) -> str:
+        """One line: ``legs [1 2] free | [3 4 5] redundant; ee DoF 2``."""
+        parts = [
+            f"[{' '.join(map(str, leg))}] {'redundant' if red else 'free'}"
+            for leg, red in zip(self.legs, self.redundant, strict=True)
+        ]
+        return "legs " + " | ".join(parts) + f"; ee DoF {self.ee_dof}"
+
+
+@dataclass(frozen=True)
+class Certification:
+    """What the numerics say about one bonding, with the geometry that shows it."""
+
+    bonding: str
+    relation: str | None
+    certified: bool
+    reason: str
+    certificate: Mapping[str, Any] = field(hash=False)
+    witness: Mapping[str, Any] = field(hash=False)
+    ee_dof: int | None
+    ground_choices: tuple[GroundChoice, ...]
+    seed: int
+    trials: int
+
+    def to_record(self) -> dict[str, Any]:
+        """Plain-data form (the ``verify`` schema; ``enumerate`` uses a subset)."""
+        return {
+            "id": self.bonding,
+            "relation": self.relation,
+            "certified": self.certified,
+            "reason": self.reason or None,
+            **{k: v for k, v in self.certificate.items() if k not in ("certified", "reason")},
+            "ee_dof": self.ee_dof,
+            "ground_choices": [g.to_record() for g in self.ground_choices],
+            "witness": dict(self.witness),
+            "seed": self.seed,
+            "trials": self.trials,
+        }
+
+    @classmethod
+    def from_record(cls, d: Mapping[str, Any]) -> Certification:
+        """Inverse of :meth:`to_record` (for the cache)."""
+        skip = {
+            "id",
+            "relation",
+            "certified",
+            "reason",
+            "ee_dof",
+            "ground_choices",
+            "witness",
+            "seed",
+            "trials",
+        }
+        cert = {k: v for k, v in d.items() if k not in skip}
+        cert.update(certified=d["certified"], reason=d["reason"] or "")
+        grounds = tuple(GroundChoice.from_record(g) for g in d["ground_choices"])
+        return cls(
+            d["id"],
+            d["relation"],
+            bool(d["certified"]),
+            d["reason"] or "",
+            cert,
+            d["witness"],
+            d["ee_dof"],
+            grounds,
+            int(d["seed"]),
+            int(d["trials"]),
+        )
+
+
+@dataclass
+class _Shape:
+    """The geometry and certificate shared by every bonding of one loop shape and relation."""
+
+    points: Array
+    dirs: Array
+    certificate: Certificate
+    configs: list[Sequence[float]]
+
+
+def _shape_key(loop: Loop) -> str:
+    return loop.junction + ":" + "".join(f"{b.kind}{b.size}" for b in loop.blocks)
+
+
+def _measure_shape(loop: Loop, expected: int, seed: int, trials: int) -> _Shape:
+    relation = loop.junction
+    first: _Shape | None = None
+    for t in range(trials):
+        rng = np.random.default_rng([seed, stable_hash(_shape_key(loop)), t])
+        pts, dirs = build(loop, relation, rng)
+        cert = certify(pts, dirs, expected, rng)
+        configs: list[Sequence[float]] = [np.zeros(loop.n).tolist()]
+        if cert.paths:
+            configs += [list(s) for s in cert.paths[0].samples]
+        shape = _Shape(pts, dirs, cert, configs)
+        if first is None:
+            first = shape
+        if not cert.certified:
+            return shape
+    assert first is not None
+    return first
+
+
+def _uncovered_reason(loop: Loop, expected: int, cert: Certificate | None) -> str:
+    la = [bl for bl in loop.blocks if bl.kind not in ("P", "S")]
+    what = ", ".join(f"{bl.kind} block of {bl.size} joints" for bl in la) or "these blocks"
+    out = f"{what}: no relation of the catalog builds it"
+    if cert is None:
+        return out
+    m, n = cert.finite_mobility, loop.n
+    return out + (
+        f"; built from its printed conditions it measures mobility {m} = n - {n - m}"
+        f" (expected {expected} = n - {n - expected})"
+    )
+
+
+def _grounds(loop: Loop, shape: _Shape) -> tuple[GroundChoice, ...]:
+    if loop.ee_link is None:
+        return ()
+    ee = loop.ee_link
+    per = ee_dof_per_ground(kernel_samples(shape.points, shape.dirs, shape.configs), ee)
+    seen: set[int] = set()
+    out = []
+    symmetries = [s for s in loop.symmetries() if s[ee] == ee]
+    for g in range(1, loop.n + 1):
+        if g == ee or g in seen:
+            continue
+        seen |= {s[g] for s in symmetries}
+        lg = legs(loop.n, ee, g)
+        red = tuple(
+            screw_rank(shape.points[[j - 1 for j in leg]], shape.dirs[[j - 1 for j in leg]]) < len(leg)
+            for leg in lg
+        )
+        out.append(GroundChoice(g, lg, (red[0], red[1]), per[g]))
+    return tuple(out)
+
+
+def certify_loop(
+    ident: str,
+    loop: Loop,
+    expected: int,
+    seed: int = 0,
+    trials: int = 1,
+    shapes: dict[str, _Shape] | None = None,
+    measure_uncovered: bool = True,
+) -> Certification:
+    """Build ``loop`` under its relation (``loop.junction``) and certify it has ``expected``.
+
+    ``shapes`` shares geometry between loops that differ only in the end-effector link. A loop
+    no relation covers is not certified; with ``measure_uncovered`` it is built from its printed
+    block conditions and its measured mobility goes into the reason.
+    """
+    shapes = {} if shapes is None else shapes
+    covered = loop.junction != NO_RELATION
+    relation = loop.junction if covered else None
+    if not covered and not measure_uncovered:
+        reason = _uncovered_reason(loop, expected, None)
+        return Certification(ident, None, False, reason, {}, {}, None, (), seed, trials)
+    key = f"{_shape_key(loop)}|{expected}|{seed}|{trials}"
+    if key not in shapes:
+        shapes[key] = _measure_shape(loop, expected, seed, trials)
+    shape = shapes[key]
+    cert = shape.certificate
+    certified = covered and cert.certified
+    reason = "" if certified else cert.reason if covered else _uncovered_reason(loop, expected, cert)
+    grounds = _grounds(loop, shape) if certified else ()
+    best = max((g.ee_dof for g in grounds), default=None)
+    witness = to_witness(shape.points, shape.dirs, loop.ee_link)
+    return Certification(
+        ident, relation, certified, reason, cert.to_record(), witness, best, grounds, seed, trials
+    )
+
+
+def certify_bonding(
+    b: Bonding,
+    seed: int = 0,
+    trials: int = 1,
+    shapes: dict[str, _Shape] | None = None,
+    measure_uncovered: bool = True,
+) -> Certification:
+    """Certify a bonding: its loop must have mobility M (see :func:`certify_loop`)."""
+    return certify_loop(b.id, b.loop, b.mobility, seed, trials, shapes, measure_uncovered)
+
+
+@dataclass(frozen=True)
+class Catalogue:
+    """Candidate bondings with their certifications."""
+
+    enumeration: Enumeration
+    certifications: Mapping[str, Certification]
+
+    def listed(self, include_uncertified: bool = False) -> list[Bonding]:
+        """The certified bondings (and the rest too, when asked)."""
+        return [
+            b for b in self.enumeration.bondings if include_uncertified or self.certifications[b.id].certified
+        ]
+
+    def counts(self, include_uncertified: bool = False) -> dict[int, dict[str, int]]:
+        """Listed bondings per M and column (``7a`` style labels when both tables are listed)."""
+        shown = self.listed(include_uncertified)
+        mixed = len({b.table for b in shown}) > 1
+        out: dict[int, dict[str, int]] = {}
+        for m in self.enumeration.mobilities:
+            row = Counter(
+                f"{b.table}{b.group.column}" if mixed else b.group.column for b in shown if b.mobility == m
+            )
+            out[m] = dict(sorted(row.items())) | {"total": sum(row.values())}
+        return out
+
+    def ee_full(self) -> dict[int, dict[str, int]]:
+        """Per M: certified bondings, and how many give the end effector its full M DoF."""
+        out: dict[int, dict[str, int]] = {}
+        for m in self.enumeration.mobilities:
+            cert = [b for b in self.listed() if b.mobility == m]
+            full = sum(1 for b in cert if self.certifications[b.id].ee_dof == m)
+            out[m] = {"certified": len(cert), "ee_full": full}
+        return out
+
+
+def build_catalogue(
+    res: Enumeration,
+    seed: int = 0,
+    trials: int = 1,
+    use_cache: bool = True,
+    digest: str = "",
+    progress: Callable[[], None] | None = None,
+    measure_uncovered: bool = False,
+) -> Catalogue:
+    """Certify every candidate of ``res`` (results cached on disk per catalog and version).
+
+    ``measure_uncovered`` also builds the candidates no relation covers from their printed
+    conditions, to say what mobility they have instead.
+    """
+    cache = cache_for(
+        f"catalogue-{__version__}-{ENGINE}-{digest or 'x'}.json", enabled=use_cache and bool(digest)
+    )
+    shapes: dict[str, _Shape] = {}
+    out = {}
+    for b in res.bondings:
+        covered = b.loop.junction != NO_RELATION
+        key = f"{b.id}|{b.loop.junction}|{seed}|{trials}|{int(measure_uncovered or covered)}"
+        hit = cache.get(key)
+        if hit is not None:
+            try:
+                out[b.id] = Certification.from_record(hit)
+                continue
+            except (KeyError, TypeError, ValueError, IndexError):
+                pass
+        c = certify_bonding(b, seed, trials, shapes, measure_uncovered)
+        cache.put(key, c.to_record())
+        out[b.id] = c
+        if progress is not None:
+            progress()
+    cache.save()
+    return Catalogue(res, out)

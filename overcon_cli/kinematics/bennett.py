@@ -1,0 +1,170 @@
+"""Denavit-Hartenberg chains, the Bennett 4R linkage and mirror-symmetric axis triples.
+
+DH convention: frame ``F_i`` has its origin at the foot, on axis ``i``, of the common normal of
+axes ``i - 1`` and ``i``, its ``z`` along axis ``i`` and its ``x`` along that normal, and
+``F_{i+1} = F_i Rz(theta_i) Tz(d_i) Tx(a_{i,i+1}) Rx(alpha_{i,i+1})``: ``a`` the common-normal
+length, ``alpha`` the signed twist about it, ``d`` the offset along the axis, ``theta`` the joint
+variable.
+
+The Bennett 4R (``a12 = a34 = a``, ``a23 = a41 = b``, ``alpha12 = alpha34 = alpha``,
+``alpha23 = alpha41 = beta``, ``a / sin(alpha) = b / sin(beta)``, every ``d = 0``) moves with one
+degree of freedom, ``tan(theta1/2) tan(theta2/2) = sin((beta + alpha)/2) / sin((beta - alpha)/2)``,
+``theta3 = -theta1``, ``theta4 = -theta2``; its four axes span a 3-system of screws.
+
+>>> import numpy as np
+>>> a, al, be = 1.0, 0.7, 1.9
+>>> pts, dirs = bennett_axes(a, al, bennett_b(a, al, be), be, 0.8)
+>>> from overcon_cli.kinematics.screws import screw_rank
+>>> screw_rank(pts, dirs)
+3
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from overcon_cli.kinematics.screws import Array, unit
+from overcon_cli.model.errors import DomainError
+
+__all__ = [
+    "MIRROR",
+    "apply_rigid",
+    "bennett_axes",
+    "bennett_b",
+    "bennett_theta2",
+    "dh_axes",
+    "line_frame",
+    "mirror_triple",
+    "random_bennett",
+    "random_rigid",
+]
+
+MIRROR = np.diag([1.0, 1.0, -1.0])  # reflection in the plane z = 0
+
+
+def _rot_z(t: float) -> Array:
+    c, s = np.cos(t), np.sin(t)
+    m = np.eye(4)
+    m[:2, :2] = [[c, -s], [s, c]]
+    return m
+
+
+def _rot_x(t: float) -> Array:
+    c, s = np.cos(t), np.sin(t)
+    m = np.eye(4)
+    m[1:3, 1:3] = [[c, -s], [s, c]]
+    return m
+
+
+def _trans(x: float = 0.0, z: float = 0.0) -> Array:
+    m = np.eye(4)
+    m[0, 3], m[2, 3] = x, z
+    return m
+
+
+def dh_axes(
+    a: Sequence[float],
+    alpha: Sequence[float],
+    d: Sequence[float],
+    theta: Sequence[float],
+    base: Array | None = None,
+) -> tuple[Array, Array]:
+    """Axes (frame origins and z directions) of the frames ``F_1 .. F_k`` of a DH chain.
+
+    ``a[i]``, ``alpha[i]`` are the link after joint ``i + 1``; ``d[i]``, ``theta[i]`` its joint.
+    """
+    f = np.eye(4) if base is None else np.asarray(base, dtype=float)
+    pts, dirs = [], []
+    for i in range(len(theta)):
+        pts.append(f[:3, 3].copy())
+        dirs.append(f[:3, 2].copy())
+        f = f @ _rot_z(theta[i]) @ _trans(z=d[i]) @ _trans(x=a[i]) @ _rot_x(alpha[i])
+    return np.array(pts), np.array(dirs)
+
+
+def random_rigid(rng: np.random.Generator, scale: float = 1.0) -> Array:
+    """A random rigid motion (homogeneous 4 x 4)."""
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    if np.linalg.det(q) < 0:
+        q[:, 0] = -q[:, 0]
+    m = np.eye(4)
+    m[:3, :3] = q
+    m[:3, 3] = rng.uniform(-scale, scale, 3)
+    return m
+
+
+def apply_rigid(m: Array, pts: Array, dirs: Array) -> tuple[Array, Array]:
+    """Apply a rigid motion to axis lines."""
+    return pts @ m[:3, :3].T + m[:3, 3], dirs @ m[:3, :3].T
+
+
+def line_frame(p: Array, w: Array, hint: Array) -> Array:
+    """A frame with origin ``p`` and ``z`` along ``w``."""
+    z = unit(w)
+    x = unit(np.cross(z, hint))
+    m = np.eye(4)
+    m[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+    m[:3, 3] = p
+    return m
+
+
+def bennett_theta2(alpha: float, beta: float, theta1: float) -> float:
+    """Joint angle 2 of a Bennett 4R at joint angle 1."""
+    k = np.sin((beta + alpha) / 2.0) / np.sin((beta - alpha) / 2.0)
+    return float(2.0 * np.arctan2(k, np.tan(theta1 / 2.0)))
+
+
+def bennett_b(a: float, alpha: float, beta: float) -> float:
+    """Second link length of a Bennett 4R: ``b = a sin(beta) / sin(alpha)``."""
+    return float(a * np.sin(beta) / np.sin(alpha))
+
+
+def bennett_axes(
+    a: float, alpha: float, b: float, beta: float, theta: float, base: Array | None = None
+) -> tuple[Array, Array]:
+    """The four axes of a Bennett 4R at joint angle ``theta`` (joint 1), a closed configuration.
+
+    Raises
+    ------
+    DomainError
+        If the Bennett ratio ``a / sin(alpha) = b / sin(beta)`` does not hold.
+    """
+    if abs(a * np.sin(beta) - b * np.sin(alpha)) > 1e-9 * max(1.0, abs(a), abs(b)):
+        raise DomainError("Bennett ratio a/sin(alpha) = b/sin(beta) violated")
+    t2 = bennett_theta2(alpha, beta, theta)
+    return dh_axes([a, b, a, b], [alpha, beta, alpha, beta], [0.0] * 4, [theta, t2, -theta, -t2], base)
+
+
+def random_bennett(rng: np.random.Generator) -> tuple[float, float, float, float, float]:
+    """Random non-degenerate Bennett dimensions and pose ``(a, alpha, b, beta, theta)``.
+
+    Twists stay away from 0, pi and from folding (``alpha = beta``, ``alpha + beta = pi``); the
+    joint angle away from the folded poses.
+    """
+    while True:
+        alpha, beta = rng.uniform(0.35, np.pi - 0.35, 2)
+        if abs(alpha - beta) > 0.3 and abs(alpha + beta - np.pi) > 0.3:
+            break
+    a = float(rng.uniform(0.6, 1.6))
+    theta = float(rng.choice([-1.0, 1.0]) * rng.uniform(0.4, np.pi - 0.4))
+    return a, float(alpha), bennett_b(a, alpha, beta), float(beta), theta
+
+
+def mirror_triple(rng: np.random.Generator, alpha: float | None = None) -> tuple[Array, Array]:
+    """Three axes symmetric in the plane ``z = 0``: axis 2 in it, axis 3 the mirror of axis 1.
+
+    Intrinsically ``a12 = a23``, ``d2 = 0`` and ``alpha23 = -alpha12`` (signed DH twists);
+    ``alpha = +-pi/2`` is the skew-perpendicular (T) triple.
+    """
+    p2 = np.r_[rng.uniform(-1.0, 1.0, 2), 0.0]
+    z2 = np.r_[unit(rng.normal(size=2)), 0.0]
+    ang = rng.uniform(-np.pi, np.pi)
+    e3 = np.array([0.0, 0.0, 1.0])
+    nrm = np.cos(ang) * e3 + np.sin(ang) * np.cross(z2, e3)
+    a = float(rng.uniform(0.6, 1.4))
+    al = float(rng.uniform(0.35, np.pi - 0.35)) if alpha is None else alpha
+    q = p2 + a * nrm
+    w = np.cos(al) * z2 + np.sin(al) * np.cross(nrm, z2)
+    return np.array([q, p2, MIRROR @ q]), np.array([w, z2, MIRROR @ w])
