@@ -28,11 +28,11 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 from overcon_cli.data.fields import Fields
 from overcon_cli.data.formula import Formula
-from overcon_cli.data.safe_yaml import load_yaml_text
+from overcon_cli.data.safe_yaml import MAX_BYTES, parse_text
 from overcon_cli.kinematics.families import SYNTH
 from overcon_cli.kinematics.rrrs import SYMBOLS
 from overcon_cli.model import mobility
-from overcon_cli.model.errors import CatalogError, DomainError
+from overcon_cli.model.errors import CatalogError, DomainError, InputError
 from overcon_cli.model.loop import Block
 from overcon_cli.model.notation import Style
 
@@ -345,7 +345,12 @@ class _Files:
         for kind, name in FILES.items():
             text = self._text(root, name)
             sha.update(name.encode() + b"\0" + text.encode() + b"\0")
-            data = load_yaml_text(text, self.where(kind), CatalogError)
+            try:
+                data = parse_text(text, self.where(kind))
+            except InputError as exc:
+                raise CatalogError(
+                    self.where(kind), None, exc.reason if exc.key is None else f"{exc.key}: {exc.reason}"
+                ) from None
             self.raw[kind], self.top[kind] = self._entries(kind, data)
         self.digest = sha.hexdigest()[:16]
 
@@ -356,7 +361,11 @@ class _Files:
         node = root.joinpath(name)
         where = f"{self.label}/{name}"
         try:
-            return node.read_text(encoding="utf-8")
+            with node.open("rb") as fh:
+                data = fh.read(MAX_BYTES + 1)
+            if len(data) > MAX_BYTES:
+                raise CatalogError(where, None, f"file larger than {MAX_BYTES} bytes")
+            return data.decode("utf-8")
         except (FileNotFoundError, IsADirectoryError, NotADirectoryError):
             raise CatalogError(where, None, "file not found") from None
         except (OSError, UnicodeDecodeError) as exc:

@@ -1,5 +1,12 @@
 """Reading RRRS parameter files (``params.yaml`` for ``check-rrrs``) into :class:`RRRSParams`.
 
+Keys as in the paper (Fig. 2, Eq. 8), all required: ``a13 a24 a35 a46 a57 a68`` (lengths;
+``a24 a46 a68`` >= 0, the offsets signed), ``alpha24 alpha46`` (twists), ``xc yc zc`` (the S
+centre); optional ``name`` and ``angles: deg|rad`` (default deg). Every number must be finite,
+lengths and coordinates at most :data:`MAX_LENGTH` in magnitude with a link scale of at least
+:data:`MIN_SCALE`, angles at most :data:`MAX_ANGLE_DEG` degrees. Files are read by
+:mod:`overcon_cli.data.safe_yaml` (regular files of at most 1 MiB, no aliases, no duplicate keys).
+
 >>> params_from_mapping({"a13": 0}, "p.yaml")
 Traceback (most recent call last):
 ...
@@ -14,13 +21,26 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from overcon_cli.data.safe_yaml import load_yaml_file
-from overcon_cli.kinematics.rrrs import ANGLE_KEYS, NONNEG_KEYS, REQUIRED, RRRSParams
-from overcon_cli.model.errors import InputError
+from overcon_cli.data.fields import Fields
+from overcon_cli.data.safe_yaml import parse_text, read_document
+from overcon_cli.kinematics.rrrs import ANGLE_KEYS, LENGTH_KEYS, NONNEG_KEYS, POINT_KEYS, REQUIRED, RRRSParams
+from overcon_cli.model.errors import InputError, short_repr
 
-__all__ = ["OPTIONAL", "load_params", "params_from_mapping"]
+__all__ = [
+    "MAX_ANGLE_DEG",
+    "MAX_LENGTH",
+    "MIN_SCALE",
+    "OPTIONAL",
+    "load_params",
+    "params_from_mapping",
+    "parse_params",
+]
 
 OPTIONAL = ("name", "angles")
+MAX_LENGTH = 1e100
+MIN_SCALE = 1e-100
+MAX_ANGLE_DEG = 1e6
+MAX_NAME = 200
 
 
 def params_from_mapping(data: Any, file: str = "<params>") -> RRRSParams:
@@ -28,37 +48,47 @@ def params_from_mapping(data: Any, file: str = "<params>") -> RRRSParams:
     if data is None:
         raise InputError(file, None, "file is empty")
     if not isinstance(data, Mapping):
-        raise InputError(file, None, f"expected a mapping of parameters, got {type(data).__name__}")
+        raise InputError(file, None, f"expected a mapping of parameters, got {short_repr(data)}")
+    known = REQUIRED + OPTIONAL
     for key in data:
-        if not isinstance(key, str) or key not in REQUIRED + OPTIONAL:
-            near = difflib.get_close_matches(str(key), REQUIRED + OPTIONAL, n=1)
+        if not isinstance(key, str) or key not in known:
+            near = difflib.get_close_matches(str(key)[:40], known, n=1) if isinstance(key, str) else []
             hint = f" (did you mean '{near[0]}'?)" if near else ""
             raise InputError(file, str(key), f"unknown key{hint}")
-    for key in REQUIRED:
-        if key not in data:
-            raise InputError(file, key, "missing required key")
+    f = Fields(data, lambda key, why: InputError(file, key, why))
     unit = data.get("angles", "deg")
     if unit not in ("deg", "rad"):
-        raise InputError(file, "angles", f"unknown unit {unit!r} (use 'deg' or 'rad')")
-    values: dict[str, float] = {}
-    for key in REQUIRED:
-        v = data[key]
-        if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise InputError(file, key, f"must be a number, got {v!r}")
-        if not math.isfinite(v):
-            raise InputError(file, key, f"must be finite, got {v}")
-        if key in NONNEG_KEYS and v < 0:
-            raise InputError(file, key, f"link length must be >= 0, got {v}")
-        values[key] = float(v)
+        raise InputError(file, "angles", f"unknown unit {short_repr(unit)} (use 'deg' or 'rad')")
+    values = {key: f.number(key) for key in REQUIRED}
+    for key in LENGTH_KEYS + POINT_KEYS:
+        if abs(values[key]) > MAX_LENGTH:
+            raise InputError(file, key, f"must be at most {MAX_LENGTH:g} in magnitude, got {values[key]:g}")
+    for key in NONNEG_KEYS:
+        if values[key] < 0:
+            raise InputError(file, key, f"link length must be >= 0, got {values[key]:g}")
+    limit = MAX_ANGLE_DEG if unit == "deg" else math.radians(MAX_ANGLE_DEG)
     for key in ANGLE_KEYS:
+        if abs(values[key]) > limit:
+            raise InputError(file, key, f"angle must be at most {limit:g} {unit} in magnitude")
         if unit == "deg":
             values[key] = math.radians(values[key])
     name = data.get("name", "")
-    if not isinstance(name, (str, int, float)) or isinstance(name, bool):
-        raise InputError(file, "name", "must be a string")
-    return RRRSParams(**values, name=str(name))
+    if isinstance(name, bool) or not isinstance(name, (str, int, float)):
+        raise InputError(file, "name", f"must be a string, got {short_repr(name)}")
+    name = str(name)
+    if len(name) > MAX_NAME:
+        raise InputError(file, "name", f"longer than {MAX_NAME} characters")
+    p = RRRSParams(**values, name=name)
+    if p.scale < MIN_SCALE:
+        raise InputError(file, None, f"the link scale {p.scale:g} is below {MIN_SCALE:g} (every length ~0)")
+    return p
 
 
 def load_params(path: str | Path) -> RRRSParams:
     """Read a ``params.yaml`` file (see :func:`params_from_mapping`)."""
-    return params_from_mapping(load_yaml_file(path, InputError), str(path))
+    return params_from_mapping(read_document(path), str(path))
+
+
+def parse_params(text: str, label: str = "<stdin>") -> RRRSParams:
+    """Parse one params document given as text (for ``check-rrrs -``)."""
+    return params_from_mapping(parse_text(text, label), label)

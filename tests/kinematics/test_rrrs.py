@@ -180,12 +180,12 @@ def test_deg_and_rad_agree(cat, tmp_path):
 BAD = [
     ("unknown.yaml", "a13: 0\naplha24: 3\n", "aplha24", "did you mean 'alpha24'"),
     ("nonnum.yaml", None, "a24", "must be a number"),
-    ("nan.yaml", None, "a46", "must be finite"),
+    ("nan.yaml", None, "a46", "non-finite number"),
     ("neg.yaml", None, "a68", ">= 0"),
     ("unit.yaml", None, "angles", "unknown unit"),
     ("empty.yaml", "", None, "empty"),
     ("list.yaml", "- 1\n- 2\n", None, "expected a mapping"),
-    ("syntax.yaml", "a13: [1\n", None, "YAML syntax error"),
+    ("syntax.yaml", "a13: [1\n", "a13[1]", "YAML syntax error"),
 ]
 
 
