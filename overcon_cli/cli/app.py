@@ -56,9 +56,7 @@ class OverconGroup(click.Group):
             if state(ctx).debug:
                 raise
             raise _Reported(str(exc), EXIT_INPUT) from None
-        except KeyboardInterrupt:
-            raise
-        except BrokenPipeError:
+        except (KeyboardInterrupt, OSError):
             raise
         except Exception as exc:  # a bug: stay one line unless --debug
             if state(ctx).debug:
@@ -69,8 +67,12 @@ class OverconGroup(click.Group):
 
     def main(self, args: Sequence[str] | None = None, prog_name: str | None = None, **extra: Any) -> Any:  # type: ignore[override]
         extra.pop("standalone_mode", None)
+        if sys.stdout is None:  # started with stdout closed
+            _say("error: cannot write the output: standard output is closed")
+            sys.exit(EXIT_INPUT)
         try:
             rv = super().main(args, prog_name or "overcon", standalone_mode=False, **extra)
+            sys.stdout.flush()
         except click.exceptions.Exit as exc:
             sys.exit(exc.exit_code)
         except (click.exceptions.Abort, KeyboardInterrupt):
@@ -86,6 +88,10 @@ class OverconGroup(click.Group):
         except BrokenPipeError:
             _quiet_stdout()
             sys.exit(EXIT_OK)
+        except OSError as exc:  # stdout or stderr could not be written (a full disk, a closed pipe)
+            _quiet_stdout()
+            _say(f"error: cannot write the output: {exc.strerror or exc}")
+            sys.exit(EXIT_INPUT)
         sys.exit(rv if isinstance(rv, int) else EXIT_OK)
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import sys
+
 import click
 
 from overcon_cli.cli.options import BATCH, FAMILY, accepts, common
@@ -10,21 +12,33 @@ from overcon_cli.cli.state import state
 __all__ = ["COMMANDS", "check_rrrs", "synth_rrrs"]
 
 
+def _finite_tol(_: click.Context, __: click.Parameter, value: float) -> float:
+    import math
+
+    if not math.isfinite(value) or not 0 < value <= 1e-3:
+        raise click.BadParameter(f"must be a finite number in (0, 1e-3], got {value!r}")
+    return value
+
+
 @click.command("check-rrrs")
 @click.argument("files", nargs=-1, required=True)
 @click.option(
+    "-r", "--recursive", is_flag=True, help="Check every *.yaml / *.yml file under a directory argument."
+)
+@click.option(
     "--samples",
-    type=click.IntRange(8, 10_000_000),
+    type=click.IntRange(8, 1_000_000),
     default=3600,
     show_default=True,
-    help="Samples of alpha13 over 360 degrees.",
+    help="Samples of alpha13 over 360 degrees (at most 1 000 000).",
 )
 @click.option(
     "--tol",
-    type=click.FloatRange(min=0, min_open=True, max=1e-2),
+    type=float,
     default=1e-9,
     show_default=True,
-    help="Closure tolerance relative to the link scale.",
+    callback=_finite_tol,
+    help="Closure tolerance relative to the link scale, in (0, 1e-3].",
 )
 @click.option(
     "--table",
@@ -38,47 +52,81 @@ __all__ = ["COMMANDS", "check_rrrs", "synth_rrrs"]
     "plot_out",
     type=click.Path(dir_okay=False),
     default=None,
-    help="Plot residual and joint angles (needs matplotlib).",
+    help="Plot joint angles and residual per file (needs matplotlib).",
 )
 @common
 @accepts(*BATCH)
 def check_rrrs(
-    files: tuple[str, ...], samples: int, tol: float, table_out: str | None, plot_out: str | None
+    files: tuple[str, ...],
+    recursive: bool,
+    samples: int,
+    tol: float,
+    table_out: str | None,
+    plot_out: str | None,
 ) -> None:
     """Numeric loop closure of RRRS linkages: mobile or not, motion range, family (Eqs. 7-26).
 
-    Exit 0 when every file is mobile, 1 when some file is not mobile, 2 when some file could not be
-    read (each bad file gets one line on stderr; the others are still checked).
+    FILES are params.yaml files, '-' for one document on stdin, or directories with --recursive.
+    Each result is written as soon as it is done; a bad file gets one line on stderr and an error
+    record, and the others are still checked. Exit 0 when every file is mobile, 1 when some file
+    is not mobile, 2 when some file could not be read or an output could not be written, 3 on an
+    internal error.
     """
-    from overcon_cli.design.rrrs_check import check_file
+    from overcon_cli.design.rrrs_check import STDIN, check_input, expand_inputs
     from overcon_cli.output import views
+    from overcon_cli.output.render import progress
 
+    st = state()
+    cat = st.catalog()
     if plot_out:
         from overcon_cli.output.export import require_matplotlib
 
         require_matplotlib()
-    st = state()
-    cat = st.catalog()
-    results = []
-    for path in files:
-        r = check_file(cat, path, samples, tol)
-        if r.error:
-            click.echo(f"overcon: error: {r.error}", err=True)
-        results.append(r)
-    closures = [(r.file, r.closure) for r in results if r.closure is not None]
-    if table_out:
-        from overcon_cli.output.export import trace_csv
-
-        trace_csv(closures, table_out)
+    trace = views.TraceFile(table_out) if table_out else None
+    plots: list[tuple[str, object]] = []
+    writer = views.check_writer(st.fmt, sys.stdout, samples, tol, st.run_info())
+    status = {"failed": False, "bad": False, "internal": False}
+    stdin_used = False
+    try:
+        with progress(None, "checking") as bar:
+            for source in expand_inputs(files, recursive):
+                text = None
+                if source == STDIN:
+                    if stdin_used:
+                        raise click.UsageError("'-' (stdin) can be given once")
+                    stdin_used, text = True, sys.stdin.read(1 << 20)
+                r = check_input(cat, source, samples, tol, text)
+                if r.error:
+                    status["internal" if r.internal else "bad"] = True
+                    st.info(f"error: {r.error}", always=True)
+                elif not r.mobile:
+                    status["failed"] = True
+                views.add_check(writer, r)
+                if trace is not None and r.closure is not None and not trace.write(r.file, r.closure):
+                    st.info(f"error: {trace.error}", always=True)
+                    status["bad"] = True
+                if plot_out and r.closure is not None:
+                    plots.append((r.file, views.small_trace(r.closure)))
+                bar.advance()
+    finally:
+        writer.close()
+        if trace is not None:
+            trace.close()
     if plot_out:
-        from overcon_cli.output.export import plot_closures
+        from overcon_cli.model.errors import OverconError
+        from overcon_cli.output.plots import plot_rrrs
 
-        plot_closures(closures, plot_out)
-    st.emit(views.check_rrrs(results, samples, tol))
+        try:
+            plot_rrrs(plots, plot_out, title="RRRS loop closure")
+        except (OverconError, OSError, ValueError) as exc:
+            st.info(f"error: {plot_out}: cannot write the plot: {exc}", always=True)
+            status["bad"] = True
     ctx = click.get_current_context()
-    if any(r.error for r in results):
+    if status["internal"]:
+        ctx.exit(3)
+    if status["bad"]:
         ctx.exit(2)
-    if not all(r.mobile for r in results):
+    if status["failed"]:
         ctx.exit(1)
 
 

@@ -56,7 +56,7 @@ class State:
         if always or not self.quiet:
             from overcon_cli.model.errors import one_line
 
-            click.echo(one_line(message, 2000), err=True)
+            click.echo(f"overcon: {one_line(message, 2000)}", err=True)
 
 
 def state(ctx: click.Context | None = None) -> State:
