@@ -35,10 +35,10 @@ def _finite_tol(_: click.Context, __: click.Parameter, value: float) -> float:
 @click.option(
     "--tol",
     type=float,
-    default=1e-9,
+    default=1e-12,
     show_default=True,
     callback=_finite_tol,
-    help="Closure tolerance relative to the link scale, in (0, 1e-3].",
+    help="Closure tolerance relative to the link scale, in (0, 1e-3] (the rounding floor applies below it).",
 )
 @click.option(
     "--table",
@@ -130,23 +130,51 @@ def check_rrrs(
         ctx.exit(1)
 
 
-def _setting(_: click.Context, __: click.Parameter, values: tuple[str, ...]) -> dict[str, float]:
+def _setting(_: click.Context, __: click.Parameter, values: tuple[str, ...]) -> dict[str, tuple[float, str]]:
+    """``KEY=NUMBER`` pairs: the number and the text as typed (written back as typed)."""
+    import math
+
     out = {}
     for item in values:
         key, sep, val = item.partition("=")
         try:
-            if not sep:
+            if not sep or not key.strip():
                 raise ValueError
-            out[key.strip()] = float(val)
+            x = float(val)
         except ValueError:
-            raise click.BadParameter(f"'{item}' is not KEY=NUMBER") from None
+            raise click.BadParameter(f"{item[:60]!r} is not KEY=NUMBER") from None
+        if not math.isfinite(x):
+            raise click.BadParameter(f"{key.strip()}: must be a finite number, got {val.strip()!r}")
+        out[key.strip()] = (x, val.strip())
     return out
 
 
-@click.command("synth-rrrs")
+class _FamilyHelp(click.Command):
+    """``synth-rrrs --help`` lists each family's settable keys (read from the packaged catalog)."""
+
+    def format_epilog(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        from overcon_cli.data.catalog import load_catalog
+
+        try:
+            fams = load_catalog().rrrs_families
+        except Exception:
+            return
+        with formatter.section("Settable keys (--set KEY=VALUE, angles in degrees)"):
+            for f in fams:
+                formatter.write_text(f"{f.id}:")
+                with formatter.indentation():
+                    formatter.write_dl([(k, v) for k, v in f.keys.items()])
+
+
+@click.command("synth-rrrs", cls=_FamilyHelp)
 @click.argument("family", type=FAMILY)
 @click.option(
-    "--set", "settings", multiple=True, callback=_setting, help="KEY=VALUE (angles in degrees), repeatable."
+    "--set",
+    "settings",
+    multiple=True,
+    callback=_setting,
+    metavar="KEY=VALUE",
+    help="Set a key of the family (see below; angles in degrees), repeatable.",
 )
 @click.option(
     "-o",
@@ -158,22 +186,29 @@ def _setting(_: click.Context, __: click.Parameter, values: tuple[str, ...]) -> 
 @click.option("--name", default=None, help="Name written into the file.")
 @common
 @accepts(*("table", "json"))
-def synth_rrrs(family: str, settings: dict[str, float], output: str | None, name: str | None) -> None:
-    """Write RRRS parameters that satisfy a Table 2 family's conditions (Eq. 26 for new-asymmetric)."""
-    import yaml
+def synth_rrrs(
+    family: str, settings: dict[str, tuple[float, str]], output: str | None, name: str | None
+) -> None:
+    """Write a genuinely mobile RRRS linkage of a Table 2 family (checked before it is written).
 
-    from overcon_cli.kinematics.families import synthesize
+    The conditions are the catalog's, re-derived from Eq. (25); the linkage is solved and refused
+    (exit 2) unless its verdict is mobile.
+    """
+    from overcon_cli.design.rrrs_check import synthesize
     from overcon_cli.model.errors import OutputError
+    from overcon_cli.output.formats import dumps_json, params_yaml
 
-    p = synthesize(family, settings, name)
-    text = yaml.safe_dump(p.to_mapping("deg"), sort_keys=False)
+    st = state()
+    p = synthesize(st.catalog(), family, {k: v for k, (v, _) in settings.items()}, name)
+    typed = {k: t for k, (_, t) in settings.items()}
+    text = dumps_json(p.to_mapping("deg")) + "\n" if st.fmt == "json" else params_yaml(p, typed)
     if output:
         try:
             with open(output, "w", encoding="utf-8") as fh:
                 fh.write(text)
         except OSError as exc:
-            raise OutputError(f"{output}: cannot write: {exc.strerror}") from None
-        state().info(f"wrote {output}")
+            raise OutputError(f"{output}: cannot write: {exc.strerror or exc}") from None
+        st.info(f"wrote {output}")
     else:
         click.echo(text, nl=False)
 

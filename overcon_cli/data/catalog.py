@@ -29,8 +29,8 @@ from typing import TYPE_CHECKING, Any, TypeVar
 from overcon_cli.data.fields import Fields
 from overcon_cli.data.formula import Formula
 from overcon_cli.data.safe_yaml import MAX_BYTES, parse_text
-from overcon_cli.kinematics.families import SYNTH
 from overcon_cli.kinematics.rrrs import SYMBOLS
+from overcon_cli.kinematics.rrrs.families import BUILDERS
 from overcon_cli.model import mobility
 from overcon_cli.model.errors import CatalogError, DomainError, InputError
 from overcon_cli.model.loop import Block
@@ -187,6 +187,10 @@ class RRRSFamily:
     notation: str
     published: tuple[FamilyCondition, ...]
     derived: tuple[FamilyCondition, ...]
+    idle_if: tuple[tuple[FamilyCondition, ...], ...]
+    requires: tuple[str, ...]
+    keys: Mapping[str, str] = field(hash=False)
+    defaults: Mapping[str, float] = field(hash=False)
     note: str
     source: str
 
@@ -617,9 +621,12 @@ def _chain(f: _Entry, rule: BondingRule) -> EndEffectorChain:
     )
 
 
-def _family_conditions(f: _Entry, key: str) -> tuple[FamilyCondition, ...]:
+def _family_conditions(f: _Entry, key: str, raw: Any = None) -> tuple[FamilyCondition, ...]:
     out = []
-    for c in f.get(key, list):
+    items = f.get(key, list) if raw is None else raw
+    if not isinstance(items, list) or len(items) > 50:
+        raise f.error(f"'{key}' must be a list of at most 50 conditions")
+    for c in items:
         if not isinstance(c, dict) or not isinstance(c.get("expr"), str):
             raise f.error(f"each '{key}' condition needs a string 'expr'")
         dim = c.get("dim")
@@ -629,6 +636,8 @@ def _family_conditions(f: _Entry, key: str) -> tuple[FamilyCondition, ...]:
             formula = Formula.parse(c["expr"], frozenset(SYMBOLS))
         except ValueError as exc:
             raise f.error(f"condition {c['expr'][:60]!r}: {exc}") from None
+        if not formula.polynomial:
+            raise f.error(f"condition {c['expr'][:60]!r}: family conditions must be polynomial (+ - * **)")
         for probe in _PROBES:
             try:
                 ok = math.isfinite(formula.value(probe))
@@ -655,15 +664,34 @@ _PROBES = tuple(_probe(s) for s in range(3))
 
 
 def _family(f: _Entry) -> RRRSFamily:
-    if f.id not in SYNTH:
-        raise f.error(f"no synthesizer for this family (known: {', '.join(sorted(SYNTH))})")
+    if f.id not in BUILDERS:
+        raise f.error(f"no synthesizer for this family (known: {', '.join(sorted(BUILDERS))})")
+    idle = f.get("idle_if", list)
+    if len(idle) > 20:
+        raise f.error("'idle_if' must hold at most 20 sets")
+    keys = f.get("keys", dict)
+    if not keys or not all(isinstance(k, str) and isinstance(v, str) for k, v in keys.items()):
+        raise f.error("'keys' must map each settable key to its meaning")
+    defaults = f.get("defaults", dict)
+    for k, v in defaults.items():
+        if k not in keys:
+            raise f.error(f"default for '{k}', which is not a settable key")
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise f.error(f"default '{k}' must be a finite number")
+    requires = f.get("requires", list)
+    if not all(isinstance(r, str) for r in requires):
+        raise f.error("'requires' must be a list of strings")
     return RRRSFamily(
         f.id,
         f.get("name", str),
         f.get("notation", str),
         _family_conditions(f, "published"),
         _family_conditions(f, "derived"),
-        str(f.data.get("note", "")).strip(),
+        tuple(_family_conditions(f, "idle_if", s) for s in idle),
+        tuple(requires),
+        dict(keys),
+        {k: float(v) for k, v in defaults.items()},
+        " ".join(str(f.data.get("note", "")).split()),
         f.get("source", str),
     )
 

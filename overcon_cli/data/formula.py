@@ -24,6 +24,7 @@ import ast
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 __all__ = ["MAX_CHARS", "MAX_NODES", "Formula"]
 
@@ -85,7 +86,8 @@ def _check(tree: ast.Expression, allowed: frozenset[str]) -> frozenset[str]:
     return frozenset(names)
 
 
-def _eval(node: ast.expr, env: Mapping[str, float]) -> float:
+def _eval(node: ast.expr, env: Mapping[str, Any]) -> Any:
+    """Evaluate on floats, or on any number-like values (``+ - *`` and integer powers)."""
     if isinstance(node, ast.BinOp):
         return _BIN[type(node.op)](_eval(node.left, env), _eval(node.right, env))
     if isinstance(node, ast.UnaryOp):
@@ -94,8 +96,9 @@ def _eval(node: ast.expr, env: Mapping[str, float]) -> float:
     if isinstance(node, ast.Call):
         return _FUNCS[node.func.id](_eval(node.args[0], env))  # type: ignore[attr-defined]
     if isinstance(node, ast.Name):
-        return float(env[node.id])
-    return float(node.value)  # type: ignore[attr-defined]
+        return env[node.id]
+    v = node.value  # type: ignore[attr-defined]
+    return v if type(v) is int else float(v)
 
 
 @dataclass(frozen=True)
@@ -121,8 +124,23 @@ class Formula:
         names = _check(tree, frozenset(allowed))
         return cls(text=text, names=names, _tree=tree.body)
 
-    def value(self, values: Mapping[str, float]) -> float:
-        """``lhs - rhs`` at ``values``; raises ``ArithmeticError``/``ValueError`` off its domain."""
+    @property
+    def polynomial(self) -> bool:
+        """Only ``+ - *``, integer powers >= 0, names and numbers (no division, no functions)."""
+        for node in ast.walk(self._tree):
+            if isinstance(node, ast.Call) or (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Div)):
+                return False
+            if (
+                isinstance(node, ast.BinOp)
+                and isinstance(node.op, ast.Pow)
+                and not isinstance(node.right, ast.Constant)
+            ):
+                return False
+        return True
+
+    def value(self, values: Mapping[str, Any]) -> Any:
+        """``lhs - rhs`` at ``values`` (floats, or number-like values for a polynomial formula);
+        raises ``ArithmeticError``/``ValueError`` off its domain."""
         return _eval(self._tree, values)
 
     def residual(self, values: Mapping[str, float]) -> float:

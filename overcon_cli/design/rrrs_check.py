@@ -5,18 +5,19 @@ A family names a linkage only when the closure says it moves; the conditions are
 one input becomes that input's error; the rest of a batch is not affected.
 
 >>> from overcon_cli.data.catalog import load_catalog
->>> from overcon_cli.kinematics.families import synthesize
->>> r = check_params(load_catalog(), synthesize("new-asymmetric"), "p.yaml")
->>> r.mobile, r.families
-(True, ('new-asymmetric',))
+>>> cat = load_catalog()
+>>> r = check_params(cat, synthesize(cat, "new-asymmetric"), "p.yaml")
+>>> r.verdict if False else r.closure.verdict, r.families
+('mobile', ('new-asymmetric',))
 """
 
 from __future__ import annotations
 
+import math
 import os
 import warnings
-from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -24,13 +25,13 @@ import numpy as np
 
 from overcon_cli.data.params import load_params, parse_params
 from overcon_cli.kinematics import rrrs
-from overcon_cli.model.errors import InputError, OverconError, one_line
+from overcon_cli.kinematics.rrrs.families import BUILDERS, SynthesisError
+from overcon_cli.model.errors import InputError, OverconError, one_line, short_repr
 
 if TYPE_CHECKING:
-    from overcon_cli.data.catalog import Catalog, FamilyCondition
+    from overcon_cli.data.catalog import Catalog, FamilyCondition, RRRSFamily
 
 __all__ = [
-    "FAMILY_TOL",
     "CheckResult",
     "check_input",
     "check_params",
@@ -38,32 +39,116 @@ __all__ = [
     "holds",
     "member_of",
     "printed_rows",
+    "synthesize",
 ]
 
-FAMILY_TOL = 1e-6
 STDIN = "-"
 YAML_SUFFIXES = (".yaml", ".yml")
 
 
+def normalized(p: rrrs.RRRSParams) -> rrrs.RRRSParams:
+    """The same linkage with ``a24, a46, a68 >= 0`` (reversing a link is a change of description
+    only: ``(a24, alpha24)`` is ``(-a24, -alpha24)``; family conditions use non-negative lengths)."""
+    a24, al24, a46, al46 = p.a24, p.alpha24, p.a46, p.alpha46
+    if a24 < 0:
+        a24, al24 = -a24, -al24
+    if a46 < 0:
+        a46, al46 = -a46, -al46
+    return replace(p, a24=a24, alpha24=al24, a46=a46, alpha46=al46, a68=abs(p.a68))
+
+
+def _bounded_symbols(p: rrrs.RRRSParams) -> dict[str, rrrs.Bounded]:
+    """The family names of ``p`` with first-order error bounds of the data."""
+    u = rrrs.U
+    out = {k: rrrs.Bounded(getattr(p, k), u * abs(getattr(p, k))) for k in rrrs.LENGTH_KEYS}
+    out["zc"] = rrrs.Bounded(p.zc, u * abs(p.zc))
+    out["h"] = rrrs.Bounded(p.h, u * (abs(p.zc) + abs(p.a13) + abs(p.h)))
+    out["R"] = rrrs.Bounded(p.R, 2 * u * p.R)
+    for name, ang in (("24", p.alpha24), ("46", p.alpha46)):
+        sn, cs = math.sin(ang), math.cos(ang)
+        out["S" + name] = rrrs.Bounded(sn, abs(cs) * u * abs(ang) + u * abs(sn))
+        out["C" + name] = rrrs.Bounded(cs, abs(sn) * u * abs(ang) + u * abs(cs))
+    return out
+
+
 def condition_residuals(conds: Sequence[FamilyCondition], p: rrrs.RRRSParams) -> list[float]:
-    """Residual of each condition divided by scale**dim (``inf`` where it cannot be evaluated)."""
-    vals, L = p.symbols(), p.scale
+    """``|lhs - rhs| / scale**dim`` of each condition (for display; membership uses :func:`holds`)."""
+    vals, L = normalized(p).symbols(), p.scale
     return [abs(c.formula.residual(vals)) / L**c.dim for c in conds]
 
 
-def holds(conds: Sequence[FamilyCondition], p: rrrs.RRRSParams, tol: float = FAMILY_TOL) -> bool:
-    """Whether every condition holds to ``tol`` (scale-free)."""
-    return all(r <= tol for r in condition_residuals(conds, p))
+def holds(conds: Sequence[FamilyCondition], p: rrrs.RRRSParams) -> bool:
+    """Whether every condition vanishes within ``IDENTITY_FACTOR`` times its rounding bound
+    (scale-free, unchanged by a frame shift: the same test that decides mobility)."""
+    vals = _bounded_symbols(normalized(p))
+    return all(_as_bounded(c.formula.value(vals)).zero(rrrs.IDENTITY_FACTOR) for c in conds)
 
 
-def member_of(catalog: Catalog, p: rrrs.RRRSParams, tol: float = FAMILY_TOL) -> tuple[str, ...]:
-    """Ids of every family whose derived conditions hold for ``p``."""
-    return tuple(f.id for f in catalog.rrrs_families if holds(f.derived, p, tol))
+def _as_bounded(v: Any) -> rrrs.Bounded:
+    return v if isinstance(v, rrrs.Bounded) else rrrs.Bounded(float(v), 0.0)
 
 
-def printed_rows(catalog: Catalog, p: rrrs.RRRSParams, tol: float = FAMILY_TOL) -> tuple[str, ...]:
+def is_member(fam: RRRSFamily, p: rrrs.RRRSParams) -> bool:
+    """``p`` meets the family's conditions of genuine motion and none of its idle sub-families."""
+    return holds(fam.derived, p) and not any(holds(s, p) for s in fam.idle_if)
+
+
+def member_of(catalog: Catalog, p: rrrs.RRRSParams) -> tuple[str, ...]:
+    """Ids of every family whose genuine-motion conditions hold for ``p``."""
+    return tuple(f.id for f in catalog.rrrs_families if is_member(f, p))
+
+
+def printed_rows(catalog: Catalog, p: rrrs.RRRSParams) -> tuple[str, ...]:
     """Ids of the families whose Table 2 row, as printed, holds for ``p``."""
-    return tuple(f.id for f in catalog.rrrs_families if holds(f.published, p, tol))
+    return tuple(f.id for f in catalog.rrrs_families if holds(f.published, p))
+
+
+def synthesize(
+    catalog: Catalog,
+    family: str,
+    overrides: Mapping[str, float] | None = None,
+    name: str | None = None,
+    check: bool = True,
+) -> rrrs.RRRSParams:
+    """A genuinely mobile linkage of a family from its settable keys (angles in degrees).
+
+    Raises
+    ------
+    SynthesisError
+        With a one-line reason: unknown key, non-finite or out-of-range value, or a placement
+        that does not move genuinely (checked with :func:`~overcon_cli.kinematics.rrrs.solve`).
+    """
+    fam = catalog.family(family)
+    vals = dict(fam.defaults)
+    for k, v in (overrides or {}).items():
+        if k not in fam.keys:
+            raise SynthesisError(
+                f"--set {k}: not settable for {family} (settable: {', '.join(sorted(fam.keys))})"
+            )
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise SynthesisError(f"--set {k}: must be a finite number, got {short_repr(v)}")
+        angle = k.startswith("alpha") or k == "phi"
+        if abs(v) > (360.0 if angle else 1e12):
+            raise SynthesisError(
+                f"--set {k}: out of range ({'|angle| <= 360 degrees' if angle else '|length| <= 1e12'})"
+            )
+        vals[k] = float(v)
+    if "a57" in (overrides or {}) and "s" in vals and "s" not in (overrides or {}):
+        del vals["s"]  # a57 given instead of the position on the Bennett axis
+    try:
+        p = BUILDERS[family](vals)
+    except SynthesisError as exc:
+        raise SynthesisError(f"{family}: {exc}") from None
+    except (ValueError, ArithmeticError) as exc:
+        raise SynthesisError(f"{family}: cannot build the linkage ({exc})") from None
+    p = replace(p, name=name or family)
+    if not check:
+        return p
+    with np.errstate(all="ignore"):
+        c = rrrs.solve(p, samples=720)
+    if not c.mobile:
+        raise SynthesisError(f"{family}: not genuinely mobile ({c.verdict}: {c.reason})")
+    return p
 
 
 @dataclass(frozen=True)
@@ -83,36 +168,71 @@ class CheckResult:
 
     @property
     def mobile(self) -> bool:
-        """True only when the linkage was read and moves."""
+        """True only when the linkage was read and moves genuinely."""
         return self.closure is not None and self.closure.mobile
 
     def to_record(self) -> dict[str, Any]:
         """Plain-data form: the same keys whether the check succeeded or failed."""
         c, p = self.closure, self.params
-        return {
-            "file": self.file,
-            "name": p.name if p is not None else None,
-            "mobile": self.mobile,
-            "mobility": (1 if self.mobile else 0) if c is not None else None,
-            "max_residual": c.max_residual if c is not None else None,
-            "motion": [list(iv) for iv in c.motion] if c is not None else [],
-            "full_rotation": c.full_rotation if c is not None else False,
-            "branches": [
-                {
-                    "motion": [list(iv) for iv in b.motion],
-                    "full_rotation": b.full_rotation,
-                    "max_residual": float(b.residual.max()),
-                }
-                for b in c.branches
-            ]
-            if c is not None
-            else [],
-            "families": list(self.families),
-            "table2_rows": list(self.table2_rows),
-            "coefficients": rrrs.coefficients(p) if p is not None else None,
-            "notes": list(c.notes) if c is not None else [],
-            "error": self.error,
-        }
+        rec: dict[str, Any] = dict.fromkeys(_RECORD_KEYS)
+        rec.update(
+            file=self.file,
+            mobile=self.mobile,
+            motion=[],
+            branches=[],
+            assembly_deg=[],
+            assemblies=[],
+            branch_points_deg=[],
+            families=[],
+            table2_rows=[],
+            notes=[],
+            full_rotation=False,
+            error=self.error,
+        )
+        if p is not None:
+            rec.update(
+                name=p.name, params=p.to_mapping("deg"), scale=p.scale, coefficients=rrrs.coefficients(p)
+            )
+        if c is not None:
+            d = c.to_dict()
+            d.pop("name", None)
+            rec.update(d)
+            rec.update(
+                mobility=1 if c.mobile else 0,
+                max_residual=c.max_residual,
+                min_residual=c.min_residual,
+                families=list(self.families),
+                table2_rows=list(self.table2_rows),
+            )
+        return rec
+
+
+_RECORD_KEYS = (
+    "file",
+    "name",
+    "verdict",
+    "mobile",
+    "mobility",
+    "reason",
+    "motion",
+    "full_rotation",
+    "branches",
+    "branch_points_deg",
+    "assembly_deg",
+    "assemblies",
+    "max_residual",
+    "min_residual",
+    "tol",
+    "tol_used",
+    "case",
+    "families",
+    "table2_rows",
+    "params",
+    "scale",
+    "coefficients",
+    "notes",
+    "error",
+)
 
 
 def check_params(
@@ -123,12 +243,12 @@ def check_params(
         warnings.simplefilter("ignore")
         c = rrrs.solve(p, samples=samples, tol=tol)
         fams = member_of(catalog, p) if c.mobile else ()
-        rows = printed_rows(catalog, p) if c.mobile else ()
+        rows = printed_rows(catalog, p)
     return CheckResult(file, p, c, fams, rows)
 
 
 def check_input(
-    catalog: Catalog, source: str, samples: int = 3600, tol: float = 1e-9, text: str | None = None
+    catalog: Catalog, source: str, samples: int = 3600, tol: float = rrrs.DEFAULT_TOL, text: str | None = None
 ) -> CheckResult:
     """Read and check one input (a file, or ``text`` read from stdin); never raises.
 

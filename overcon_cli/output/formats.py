@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import csv
 import json
+import math
+from collections.abc import Mapping
 from typing import IO, TYPE_CHECKING, Any
 
 from overcon_cli.output.latex import latex_cell, latex_text
@@ -27,6 +29,8 @@ if TYPE_CHECKING:
 __all__ = [
     "REPORT_FORMATS",
     "dumps_json",
+    "params_yaml",
+    "tidy",
     "write_csv",
     "write_json",
     "write_jsonl",
@@ -111,6 +115,31 @@ def write_latex(report: Report, out: IO[str]) -> None:
         out.write(_latex_table(t) + "\n")
     for line in report.notes:
         out.write(f"% {line}\n")
+
+
+def tidy(x: float) -> float:
+    """``x`` with the noise of a unit conversion removed (29.999999999999996 -> 30.0).
+
+    Snaps to 12 significant digits only when that moves ``x`` by at most 4 units in the last place.
+
+    >>> tidy(29.999999999999996), tidy(0.1 + 0.2), tidy(1.2345678901234)
+    (30.0, 0.3, 1.2345678901234)
+    """
+    y = float(f"{x:.12g}")
+    return y if abs(y - x) <= 4 * math.ulp(x) else x
+
+
+def params_yaml(p: Any, typed: Mapping[str, str] | None = None) -> str:
+    """An RRRS linkage as ``params.yaml`` text (degrees): keys the user set keep their typed text."""
+    lines = []
+    for k, v in p.to_mapping("deg").items():
+        if isinstance(v, str):
+            lines.append(f"{k}: {json.dumps(v, ensure_ascii=False)}")
+        elif typed and k in typed:
+            lines.append(f"{k}: {typed[k]}")
+        else:
+            lines.append(f"{k}: {tidy(float(v))!r}")
+    return "\n".join(lines) + "\n"
 
 
 def write_report(report: Report, fmt: str, out: IO[str]) -> None:

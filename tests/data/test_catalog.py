@@ -78,8 +78,8 @@ def _edit(path, old, new):
         ),
         (
             "rrrs_families.yaml",
-            '{expr: "a24 = 0", dim: 1}',
-            '{expr: "a24 = bogus", dim: 1}',
+            "{expr: a24 = 0, dim: 1}",
+            "{expr: a24 = bogus, dim: 1}",
             "unknown name 'bogus'",
         ),
         (
