@@ -1,63 +1,70 @@
-"""Benchmark: full enumeration (all M, both kinds, isomorphism pruning, conditions) and CLI start-up.
+"""Benchmark: enumeration by rule, the certified catalogue (cold and cached), CLI start-up.
 
-Targets: enumeration under 0.5 s; ``overcon --help`` under 0.3 s. Run: python benchmarks/bench_enumerate.py
+Targets: full enumeration under 0.5 s; ``overcon --help`` under 0.3 s. The certification of every
+candidate is numeric (paths to 1 rad); its results are cached on disk per catalog and version, so
+the first listing on a machine is slower than the next ones: both are printed.
+
+Run: ``python benchmarks/bench_enumerate.py``
 """
 
+from __future__ import annotations
+
+import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
 from overcon_cli.data.catalog import load_catalog
+from overcon_cli.design.catalogue import build_catalogue
 from overcon_cli.design.enumeration import enumerate_bondings
+
+
+def _runs(fn, k):
+    out = []
+    for _ in range(k):
+        t = time.perf_counter()
+        fn()
+        out.append(time.perf_counter() - t)
+    return out
+
+
+def _process(args, env, k):
+    return _runs(
+        lambda: subprocess.run(
+            [sys.executable, "-m", "overcon_cli", *args], check=True, capture_output=True, env=env
+        ),
+        k,
+    )
 
 
 def main() -> None:
     t0 = time.perf_counter()
     cat = load_catalog()
     t_load = time.perf_counter() - t0
-    runs = []
-    for _ in range(5):
-        t = time.perf_counter()
-        res = enumerate_bondings(cat)
-        runs.append(time.perf_counter() - t)
-    helps = []
-    for _ in range(5):
-        t = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "overcon_cli", "--help"], check=True, capture_output=True)
-        helps.append(time.perf_counter() - t)
-    cold = []
-    for _ in range(3):
-        t = time.perf_counter()
-        subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "overcon_cli",
-                "enumerate",
-                "--mobility",
-                "all",
-                "--conditions",
-                "all",
-                "--format",
-                "json",
-            ],
-            check=True,
-            capture_output=True,
-        )
-        cold.append(time.perf_counter() - t)
-    print(f"catalog load (first, cold cache): {t_load * 1000:.1f} ms")
+    res = enumerate_bondings(cat)
+    rule = _runs(lambda: enumerate_bondings(cat), 5)
+    cold = _runs(lambda: build_catalogue(enumerate_bondings(cat), use_cache=False), 1)
+    with tempfile.TemporaryDirectory() as d:
+        env = {**os.environ, "OVERCON_CACHE_DIR": d}
+        os.environ["OVERCON_CACHE_DIR"] = d
+        build_catalogue(enumerate_bondings(cat), digest=cat.digest)  # fill the cache
+        warm = _runs(lambda: build_catalogue(enumerate_bondings(cat), digest=cat.digest), 5)
+        helps = _process(["--help"], env, 5)
+        cli_warm = _process(["enumerate", "--conditions", "all", "--format", "json"], env, 3)
+    listed = build_catalogue(res, use_cache=False).listed()
+    print(f"catalog load (first): {t_load * 1000:.1f} ms")
+    print(f"rule: {res.candidates} candidates -> {res.total} distinct bondings; rejected {res.rejected}")
+    print(f"  enumeration by rule: median {statistics.median(rule) * 1000:.1f} ms (target < 500 ms)")
     print(
-        f"enumerate all M, both kinds: {res.total} bondings, {res.candidates} candidates, "
-        f"rejected {res.rejected}"
-    )
-    print(
-        f"  median {statistics.median(runs) * 1000:.1f} ms, best {min(runs) * 1000:.1f} ms (target < 500 ms)"
+        f"certified catalogue ({len(listed)} certified of {res.total}): cold {cold[0]:.2f} s, "
+        f"cached median {statistics.median(warm) * 1000:.1f} ms (target < 500 ms)"
     )
     print(f"overcon --help (process): median {statistics.median(helps) * 1000:.1f} ms (target < 300 ms)")
     print(
-        "overcon enumerate --conditions all --format json (process): "
-        f"median {statistics.median(cold) * 1000:.1f} ms"
+        f"overcon enumerate --conditions all --format json (process, cached): "
+        f"median {statistics.median(cli_warm) * 1000:.1f} ms"
     )
 
 

@@ -60,13 +60,13 @@ def write_jsonl(report: Report, out: IO[str]) -> None:
 
 
 def write_csv(report: Report, out: IO[str]) -> None:
-    """Each table as CSV (header + rows), tables separated by a blank line."""
+    """The report's one rectangular table as CSV: a header row, then one row per item."""
+    t = report.csv or (report.tables[0] if report.tables else None)
+    if t is None:
+        return
     w = csv.writer(out, lineterminator="\n")
-    for i, t in enumerate(report.tables):
-        if i:
-            out.write("\n")
-        w.writerow([c.header for c in t.columns])
-        w.writerows(t.cells())
+    w.writerow([c.header for c in t.columns])
+    w.writerows([[x.replace("\n", " ") for x in row] for row in t.cells()])
 
 
 def _md(text: str) -> str:

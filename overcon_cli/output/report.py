@@ -62,3 +62,4 @@ class Report:
     tables: Sequence[Table] = ()
     notes: Sequence[str] = field(default=())
     items: Sequence[Any] | None = None  # one record per line for JSON Lines (default: the record)
+    csv: Table | None = None  # the one rectangular table CSV writes (default: the first table)

@@ -48,13 +48,19 @@ _STEP_LABELS = {
 
 def catalog_list(cat: Catalog) -> Report:
     """Every catalog entry by kind."""
+    flat = [
+        [kind, e["id"], e.get("name") or e.get("notation") or e.get("count", ""), e["source"]]
+        for kind, entries in cat.raw.items()
+        for e in entries
+    ]
+    csv_table = Table("catalog", [Column("kind"), Column("id"), Column("name"), Column("source")], flat)
     tables = []
     for kind, entries in cat.raw.items():
         rows = [
             [e["id"], e.get("name") or e.get("notation") or e.get("count", ""), e["source"]] for e in entries
         ]
         tables.append(Table(f"{kind} ({len(rows)})", [Column("id"), Column("name"), Column("source")], rows))
-    return Report(dict(cat.raw), tables)
+    return Report(dict(cat.raw), tables, items=[{"kind": r[0], "id": r[1]} for r in flat], csv=csv_table)
 
 
 def catalog_validation(cat: Catalog) -> Report:
@@ -177,7 +183,46 @@ def enumeration(
         for c in comps
         if not c.agrees
     ]
-    return Report(record, tables, notes, items=items)
+    return Report(record, tables, notes, items=items, csv=_bondings_csv(listed, certs))
+
+
+def _bondings_csv(listed: Sequence[Bonding], certs: Mapping[str, Certification]) -> Table:
+    heads = (
+        "id",
+        "mobility",
+        "table",
+        "column",
+        "groups",
+        "notation",
+        "ee_link",
+        "relation",
+        "certified",
+        "ee_dof",
+        "conditions",
+        "conditions_paper",
+        "reason",
+    )
+    rows = []
+    for b in listed:
+        c = certs[b.id]
+        rows.append(
+            [
+                b.id,
+                b.mobility,
+                b.table,
+                b.group.column,
+                " ".join(g.id for g in b.groups),
+                b.notation("ascii"),
+                f"{b.ee_link[0]}-{b.ee_link[1]}",
+                b.relation.id if b.relation else "",
+                c.certified,
+                "" if c.ee_dof is None else c.ee_dof,
+                "; ".join(b.conditions("ascii", "dh")),
+                "; ".join(b.conditions("ascii", "paper")),
+                c.reason,
+            ]
+        )
+    return Table("bondings", [Column(h) for h in heads], rows)
 
 
 def _listed_counts(listed: Sequence[Bonding], ms: Sequence[int]) -> dict[int, dict[str, int]]:
@@ -475,4 +520,8 @@ def bonding_detail(b: Bonding, c: Certification) -> Report:
             *(Column(h, justify="right") for h in ("px", "py", "pz", "ux", "uy", "uz")),
         ]
         tables.append(Table("Witness geometry (axes at a closed configuration)", cols, rows))
-    return Report(rec, tables, items=[rec])
+    flat = [[t.title, *row[:2]] for t in tables for row in t.cells()]
+    csv_table = Table(
+        "bonding", [Column("table"), Column("key"), Column("value")], [r + [""] * (3 - len(r)) for r in flat]
+    )
+    return Report(rec, tables, items=[rec], csv=csv_table)

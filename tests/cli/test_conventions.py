@@ -1,0 +1,185 @@
+"""Command-line conventions: help, options anywhere, refusals, exit codes, show, filters."""
+
+import json
+import re
+
+import pytest
+
+from overcon_cli.cli import cli
+
+
+def test_no_arguments_prints_the_help(runner):
+    res = runner.invoke(cli, [])
+    assert res.exit_code == 0 and "Usage: overcon" in res.stdout and res.stderr == ""
+
+
+def test_help_documents_every_exit_code(runner):
+    out = " ".join(runner.invoke(cli, ["--help"]).stdout.split())
+    assert all(re.search(rf"\b{c} [a-z]", out) for c in ("0", "1", "2", "3", "130"))
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["enumerate", "--debug", "--mobility", "9"],
+        ["--debug", "enumerate", "--mobility", "9"],
+        ["check-rrrs", "--debug"],
+        ["verify", "--debug", "--trials", "0"],
+    ],
+)
+def test_usage_errors_are_one_line_even_with_debug(runner, args):
+    res = runner.invoke(cli, args)
+    assert res.exit_code == 2 and "Traceback" not in res.stderr
+    assert res.exception is None or isinstance(res.exception, SystemExit)
+    assert len(res.stderr.strip().splitlines()) == 1
+
+
+def test_quiet_and_verbose_work_after_the_command(runner, tmp_path):
+    out = tmp_path / "p.yaml"
+    res = runner.invoke(cli, ["synth-rrrs", "new-asymmetric", "-o", str(out), "--quiet"])
+    assert res.exit_code == 0 and res.stderr == ""
+    res = runner.invoke(cli, ["synth-rrrs", "new-asymmetric", "-o", str(out), "-v"])
+    assert res.exit_code == 0 and "wrote" in res.stderr
+
+
+@pytest.mark.parametrize("dofs", [",,,", "1,,1", "a", "1,-1"])
+def test_bad_dof_lists_are_refused(runner, dofs):
+    res = runner.invoke(cli, ["mobility", "--lambda", "5", "--dofs", dofs])
+    assert res.exit_code == 2 and len(res.stderr.strip().splitlines()) == 1
+
+
+def test_verify_ids_exclude_the_listing_filters(runner):
+    res = runner.invoke(cli, ["verify", "sg-3", "--group", "2"])
+    assert res.exit_code == 2 and "exclude" in res.stderr
+
+
+def test_catalog_choices_come_from_the_catalog(runner):
+    res = runner.invoke(cli, ["enumerate", "--mobility", "7"])
+    assert (
+        res.exit_code == 2
+        and "not a mobility of the catalog" in res.stderr
+        and "2, 3, 4, 5, all" in res.stderr
+    )
+
+
+def test_enumerate_filters(runner):
+    d = json.loads(runner.invoke(cli, ["enumerate", "--group", "4", "--format", "json"]).stdout)
+    assert d["total"] == 23 and all(b["group"] == "sg-4" for b in d["bondings"])
+    d = json.loads(
+        runner.invoke(cli, ["enumerate", "--column", "b", "--mobility", "3", "--format", "json"]).stdout
+    )
+    assert d["total"] == 5 and {b["column"] for b in d["bondings"]} == {"b"}
+    d = json.loads(runner.invoke(cli, ["enumerate", "--id", "sg1-M2-*", "--format", "json"]).stdout)
+    assert [b["id"] for b in d["bondings"]] == ["sg1-M2-S3S4-e1", "sg1-M2-S4S3-e1", "sg1-M2-S4S3-e2"]
+    assert d["paper"] == []  # a filtered listing is not compared with the published counts
+
+
+def test_enumerate_json_carries_certification_and_ee_dof(runner):
+    d = json.loads(
+        runner.invoke(cli, ["enumerate", "--mobility", "4", "--format", "json", "--ground"]).stdout
+    )
+    b = d["bondings"][0]
+    assert b["certified"] is True and b["reason"] is None and isinstance(b["ee_dof"], int)
+    assert all("ee_dof" in g and "leg_redundant" in g for g in b["ground_choices"])
+    assert d["ee_full"]["4"] == {"bondings": 32, "ee_full": 20}
+
+
+def test_linear_angular_listing_and_uncertified_reasons(runner):
+    d = json.loads(
+        runner.invoke(cli, ["enumerate", "--conditions", "linear-angular", "--format", "json"]).stdout
+    )
+    assert d["total"] == 53 and all(b["certified"] and b["relation"] for b in d["bondings"])
+    full = json.loads(
+        runner.invoke(
+            cli,
+            [
+                "enumerate",
+                "--conditions",
+                "linear-angular",
+                "--mobility",
+                "2",
+                "--include-uncertified",
+                "--format",
+                "json",
+            ],
+        ).stdout
+    )
+    bad = [b for b in full["bondings"] if not b["certified"]]
+    assert bad and all("n - 6" in b["reason"] for b in bad if "L4" in b["id"])
+
+
+def test_compare_paper_on_stderr_in_every_format(runner):
+    res = runner.invoke(cli, ["enumerate", "--compare-paper", "--format", "json"])
+    assert res.exit_code == 0 and "Table 7 M = 3: computed 20, published 20 (agrees)" in res.stderr
+    json.loads(res.stdout)
+    res = runner.invoke(
+        cli, ["enumerate", "--compare-paper", "--conditions", "linear-angular", "--format", "csv"]
+    )
+    assert res.exit_code == 0 and "no published table" in res.stderr
+
+
+def test_compare_paper_exit_1_when_a_count_differs(runner, catalog_copy):
+    p = catalog_copy / "published_counts.yaml"
+    p.write_text(p.read_text().replace("mobility: 3, count: 20", "mobility: 3, count: 21"))
+    res = runner.invoke(cli, ["--catalog", str(catalog_copy), "enumerate", "--compare-paper"])
+    assert res.exit_code == 1 and "computed 20, published 21 (DIFFERS)" in res.stderr
+
+
+def test_show_a_bonding_and_a_catalog_entry(runner):
+    d = json.loads(runner.invoke(cli, ["show", "sg7-M2-L3S4-e1-b", "--format", "json"]).stdout)
+    assert d["relation"] == "s-point-on-bennett-axis4" and d["certification"]["certified"] is True
+    assert len(d["certification"]["witness"]["axes"]) == 7 and d["groups"] == ["sg-7", "sg-12", "sg-14"]
+    d = json.loads(runner.invoke(cli, ["show", "ex-9.3", "--format", "json"]).stdout)
+    assert d["kind"] == "example_manipulators" and d["source"].startswith("Table 9.3")
+    res = runner.invoke(cli, ["show", "sg4-M2-P3P4-e9"])
+    assert res.exit_code == 2 and "did you mean" in res.stderr
+
+
+def test_verify_records_carry_a_witness(runner):
+    res = runner.invoke(cli, ["verify", "sg2-M3-P4S4-e1", "--format", "json", "--trials", "1"])
+    rec = json.loads(res.stdout)[0]
+    assert res.exit_code == 0 and rec["certified"] and rec["path_rad"] >= 1
+    assert len(rec["witness"]["axes"]) == 8 and all(len(a) == 6 for a in rec["witness"]["axes"])
+    assert rec["witness"]["ee_link"] == [1, 2] and rec["error"] is None
+
+
+def test_verify_reports_the_paper_examples_it_cannot_reproduce(runner):
+    res = runner.invoke(cli, ["verify", "ex-9.1", "ex-9.3", "--format", "json", "--trials", "1"])
+    recs = json.loads(res.stdout)
+    assert res.exit_code == 1 and recs[0]["certified"] and not recs[1]["certified"]
+
+
+def test_ctrl_c_exits_130_with_one_line(runner, monkeypatch, tmp_path):
+    from overcon_cli.design import rrrs_check
+
+    def interrupted(*a, **k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(rrrs_check, "check_input", interrupted)
+    f = tmp_path / "p.yaml"
+    f.write_text("a13: 0\n")
+    res = runner.invoke(cli, ["--format", "json", "check-rrrs", str(f)])
+    assert res.exit_code == 130 and res.stderr.strip() == "overcon: interrupted"
+    assert json.loads(res.stdout) == []  # the JSON document is closed even so
+
+
+def test_an_internal_error_is_exit_3_one_line(runner, monkeypatch):
+    from overcon_cli.design import enumeration
+
+    def broken(*a, **k):
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr(enumeration, "enumerate_bondings", broken)
+    res = runner.invoke(cli, ["enumerate"])
+    assert res.exit_code == 3 and "internal error: RuntimeError: boom" in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1
+    res = runner.invoke(cli, ["--debug", "enumerate"])
+    assert isinstance(res.exception, RuntimeError)
+
+
+def test_shell_completion_of_ids(runner):
+    env = {"_OVERCON_COMPLETE": "bash_complete", "COMP_WORDS": "overcon show sg13-M2", "COMP_CWORD": "2"}
+    res = runner.invoke(cli, [], env=env, prog_name="overcon")
+    assert "sg13-M2-L3L4-e1-bb" in res.stdout
+    env = {"_OVERCON_COMPLETE": "bash_complete", "COMP_WORDS": "overcon synth-rrrs new-", "COMP_CWORD": "2"}
+    assert "new-asymmetric" in runner.invoke(cli, [], env=env, prog_name="overcon").stdout
