@@ -53,7 +53,7 @@ def catalog_validate() -> None:
     st.emit(views.catalog_validation(st.catalog()))
 
 
-@click.command("show")
+@click.command("show", short_help="Show a bonding or any catalog entry by its id.")
 @click.argument(
     "ident", metavar="ID", shell_complete=lambda ctx, param, incomplete: _complete_ids(incomplete)
 )

@@ -35,7 +35,7 @@ def _dofs(_: click.Context, __: click.Parameter, value: str | None) -> list[int]
     return dofs
 
 
-@click.command("mobility")
+@click.command("mobility", short_help="Mobility of a design: d, j, M, Me (Eqs. 27-34).")
 @click.option(
     "--lambda", "lam", type=click.IntRange(2, 6), required=True, help="Subspace number lambda (2..6)."
 )
@@ -61,7 +61,7 @@ def mobility_cmd(lam: int, loops: int, dofs: list[int] | None, ee_joints: int | 
     state().emit(views.design_step(mobility.design(lam, loops, dofs, ee_joints)))
 
 
-@click.command("enumerate")
+@click.command("enumerate", short_help="Every certified bonding, with its joint-axis conditions.")
 @mobility_option
 @conditions_option
 @options.filters
@@ -133,7 +133,7 @@ def enumerate_cmd(
             click.get_current_context().exit(1)
 
 
-@click.command("verify")
+@click.command("verify", short_help="Certify that bondings move as claimed, with a witness.")
 @click.argument("ids", nargs=-1)
 @mobility_option
 @conditions_option

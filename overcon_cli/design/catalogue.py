@@ -59,6 +59,18 @@ ENGINE = "cert-2"  # bump when the certification changes, so cached results are 
 def stable_hash(text: str) -> int:
     """A hash of a string that does not change between runs (seeds per-shape random streams).
 
+    Parameters
+    ----------
+    text : str
+        The string (hashed as UTF-8).
+
+    Returns
+    -------
+    int
+        A value in ``[0, 2**31)``.
+
+    Examples
+    --------
     >>> stable_hash("sg-1") == stable_hash("sg-1")
     True
     """
@@ -70,7 +82,19 @@ def stable_hash(text: str) -> int:
 
 @dataclass(frozen=True)
 class GroundChoice:
-    """A ground link, its two legs, whether each leg has a self-motion, and the ee DoF."""
+    """A ground link, its two legs, whether each leg has a self-motion, and the ee DoF.
+
+    Parameters
+    ----------
+    ground : int
+        The ground link.
+    legs : tuple of tuple of int
+        Joints of the two legs from the end-effector link to the ground link.
+    redundant : tuple of bool
+        Whether each leg's screws are dependent (the leg has a self-motion).
+    ee_dof : int
+        Degrees of freedom of the end effector relative to the ground link.
+    """
 
     ground: int
     legs: tuple[tuple[int, ...], tuple[int, ...]]
@@ -78,7 +102,13 @@ class GroundChoice:
     ee_dof: int
 
     def to_record(self) -> dict[str, Any]:
-        """Plain-data form."""
+        """Plain-data form.
+
+        Returns
+        -------
+        dict
+            ``ground_link``, ``legs``, ``leg_redundant`` and ``ee_dof``.
+        """
         return {
             "ground_link": self.ground,
             "legs": [list(leg) for leg in self.legs],
@@ -88,7 +118,24 @@ class GroundChoice:
 
     @classmethod
     def from_record(cls, d: Mapping[str, Any]) -> GroundChoice:
-        """Inverse of :meth:`to_record`."""
+        """Inverse of :meth:`to_record`.
+
+        Parameters
+        ----------
+        d : mapping
+            A record of :meth:`to_record`.
+
+        Returns
+        -------
+        GroundChoice
+            The choice the record describes.
+
+        Examples
+        --------
+        >>> g = GroundChoice(3, ((2, 3), (4, 5, 6, 7, 1)), (False, True), 2)
+        >>> GroundChoice.from_record(g.to_record()) == g
+        True
+        """
         lg = d["legs"]
         return cls(
             int(d["ground_link"]),
@@ -98,7 +145,18 @@ class GroundChoice:
         )
 
     def describe(self) -> str:
-        """One line: ``legs [1 2] free | [3 4 5] redundant; ee DoF 2``."""
+        """One line: ``legs [1 2] free | [3 4 5] redundant; ee DoF 2``.
+
+        Returns
+        -------
+        str
+            The legs, whether each is redundant, and the end-effector DoF.
+
+        Examples
+        --------
+        >>> GroundChoice(3, ((2, 3), (4, 5, 6, 7, 1)), (False, True), 2).describe()
+        'legs [2 3] free | [4 5 6 7 1] redundant; ee DoF 2'
+        """
         parts = [
             f"[{' '.join(map(str, leg))}] {'redundant' if red else 'free'}"
             for leg, red in zip(self.legs, self.redundant, strict=True)
@@ -108,7 +166,29 @@ class GroundChoice:
 
 @dataclass(frozen=True)
 class Certification:
-    """What the numerics say about one bonding, with the geometry that shows it."""
+    """What the numerics say about one bonding, with the geometry that shows it.
+
+    Parameters
+    ----------
+    bonding : str
+        Id of the bonding (or group, or example).
+    relation : str or None
+        The relation the loop was built under (None for a candidate no relation covers).
+    certified : bool
+        Whether the mobility is certified.
+    reason : str
+        Why not, when not.
+    certificate : mapping
+        :meth:`~overcon_cli.kinematics.certify.Certificate.to_record` of the geometry.
+    witness : mapping
+        The witness axes (:func:`~overcon_cli.kinematics.certify.to_witness`).
+    ee_dof : int or None
+        The largest end-effector DoF over the ground choices.
+    ground_choices : tuple of GroundChoice
+        One per ground link up to the loop's symmetries (empty when not certified).
+    seed, trials : int
+        Seed and number of the random geometries.
+    """
 
     bonding: str
     relation: str | None
@@ -122,7 +202,14 @@ class Certification:
     trials: int
 
     def to_record(self) -> dict[str, Any]:
-        """Plain-data form (the ``verify`` schema; ``enumerate`` uses a subset)."""
+        """Plain-data form (the ``verify`` schema; ``enumerate`` uses a subset).
+
+        Returns
+        -------
+        dict
+            ``id``, ``relation``, ``certified``, ``reason``, the certificate's fields, ``ee_dof``,
+            ``ground_choices``, ``witness``, ``seed`` and ``trials``.
+        """
         return {
             "id": self.bonding,
             "relation": self.relation,
@@ -138,7 +225,18 @@ class Certification:
 
     @classmethod
     def from_record(cls, d: Mapping[str, Any]) -> Certification:
-        """Inverse of :meth:`to_record` (for the cache)."""
+        """Inverse of :meth:`to_record` (for the cache).
+
+        Parameters
+        ----------
+        d : mapping
+            A record of :meth:`to_record`.
+
+        Returns
+        -------
+        Certification
+            The certification the record describes.
+        """
         skip = {
             "id",
             "relation",
@@ -248,6 +346,33 @@ def certify_loop(
     ``shapes`` shares geometry between loops that differ only in the end-effector link. A loop
     no relation covers is not certified; with ``measure_uncovered`` it is built from its printed
     block conditions and its measured mobility goes into the reason.
+
+    Parameters
+    ----------
+    ident : str
+        Id recorded in the result.
+    loop : Loop
+        The loop, its relation as junction.
+    expected : int
+        The mobility it must have (n - 5 for a bonding).
+    seed : int
+        Seed of the random geometry.
+    trials : int
+        Number of geometries tried; the first that fails certification is kept, else the first.
+    shapes : dict, optional
+        Cache of built and certified shapes, filled in place.
+    measure_uncovered : bool
+        Build and measure a loop no relation covers.
+
+    Returns
+    -------
+    Certification
+        The verdict, its witness geometry and, when certified, the ground choices.
+
+    Raises
+    ------
+    NotConstructible
+        If ``loop.junction`` names no construction that builds the loop's blocks.
     """
     shapes = {} if shapes is None else shapes
     covered = loop.junction != NO_RELATION
@@ -277,25 +402,68 @@ def certify_bonding(
     shapes: dict[str, _Shape] | None = None,
     measure_uncovered: bool = True,
 ) -> Certification:
-    """Certify a bonding: its loop must have mobility M (see :func:`certify_loop`)."""
+    """Certify a bonding: its loop must have mobility M (see :func:`certify_loop`).
+
+    Parameters
+    ----------
+    b : Bonding
+        The bonding.
+    seed, trials, shapes, measure_uncovered
+        As for :func:`certify_loop`.
+
+    Returns
+    -------
+    Certification
+        The verdict for the bonding's id.
+    """
     return certify_loop(b.id, b.loop, b.mobility, seed, trials, shapes, measure_uncovered)
 
 
 @dataclass(frozen=True)
 class Catalogue:
-    """Candidate bondings with their certifications."""
+    """Candidate bondings with their certifications.
+
+    Parameters
+    ----------
+    enumeration : Enumeration
+        The candidates.
+    certifications : mapping of str to Certification
+        One per candidate id.
+    """
 
     enumeration: Enumeration
     certifications: Mapping[str, Certification]
 
     def listed(self, include_uncertified: bool = False) -> list[Bonding]:
-        """The certified bondings (and the rest too, when asked)."""
+        """The certified bondings (and the rest too, when asked).
+
+        Parameters
+        ----------
+        include_uncertified : bool
+            Also list the candidates that are not certified.
+
+        Returns
+        -------
+        list of Bonding
+            In enumeration order.
+        """
         return [
             b for b in self.enumeration.bondings if include_uncertified or self.certifications[b.id].certified
         ]
 
     def counts(self, include_uncertified: bool = False) -> dict[int, dict[str, int]]:
-        """Listed bondings per M and column (``7a`` style labels when both tables are listed)."""
+        """Listed bondings per M and column (``7a`` style labels when both tables are listed).
+
+        Parameters
+        ----------
+        include_uncertified : bool
+            Count the candidates that are not certified too.
+
+        Returns
+        -------
+        dict of int to dict of str to int
+            Per mobility, the count per column and the ``total``.
+        """
         shown = self.listed(include_uncertified)
         mixed = len({b.table for b in shown}) > 1
         out: dict[int, dict[str, int]] = {}
@@ -307,7 +475,13 @@ class Catalogue:
         return out
 
     def ee_full(self) -> dict[int, dict[str, int]]:
-        """Per M: certified bondings, and how many give the end effector its full M DoF."""
+        """Per M: certified bondings, and how many give the end effector its full M DoF.
+
+        Returns
+        -------
+        dict of int to dict of str to int
+            Per mobility, ``certified`` and ``ee_full`` counts.
+        """
         out: dict[int, dict[str, int]] = {}
         for m in self.enumeration.mobilities:
             cert = [b for b in self.listed() if b.mobility == m]
@@ -329,6 +503,26 @@ def build_catalogue(
 
     ``measure_uncovered`` also builds the candidates no relation covers from their printed
     conditions, to say what mobility they have instead.
+
+    Parameters
+    ----------
+    res : Enumeration
+        The candidates.
+    seed, trials : int
+        Seed and number of the random geometries (see :func:`certify_loop`).
+    use_cache : bool
+        Read and write the on-disk cache (only with a ``digest``).
+    digest : str
+        Digest of the catalog, part of the cache's name.
+    progress : callable, optional
+        Called after each candidate certified afresh.
+    measure_uncovered : bool
+        See above.
+
+    Returns
+    -------
+    Catalogue
+        The candidates with their certifications.
     """
     cache = cache_for(
         f"catalogue-{__version__}-{ENGINE}-{digest or 'x'}.json", enabled=use_cache and bool(digest)

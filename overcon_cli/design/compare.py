@@ -24,7 +24,19 @@ __all__ = ["Comparison", "compare_with_paper", "published_classes"]
 
 @dataclass(frozen=True)
 class Comparison:
-    """One computed figure beside its published reference."""
+    """One computed figure beside its published reference.
+
+    Parameters
+    ----------
+    table : int
+        The paper's table of the reference (7: angular, 8: linear-angular).
+    what : str
+        Which figure: ``M = <m>``, ``total`` or ``column <c>``.
+    computed : int
+        The count of the enumeration.
+    published : int
+        The count the paper prints.
+    """
 
     table: int
     what: str
@@ -37,7 +49,18 @@ class Comparison:
         return self.computed == self.published
 
     def to_record(self) -> dict[str, Any]:
-        """Plain-data form."""
+        """Plain-data form.
+
+        Returns
+        -------
+        dict
+            ``table``, ``what``, ``computed``, ``published`` and ``agrees``.
+
+        Examples
+        --------
+        >>> Comparison(7, "total", 92, 92).to_record()["agrees"]
+        True
+        """
         return {
             "table": self.table,
             "what": self.what,
@@ -48,7 +71,24 @@ class Comparison:
 
 
 def published_classes(catalog: Catalog) -> set[str]:
-    """The classes of conditions for which the catalog keeps a published count."""
+    """The classes of conditions for which the catalog keeps a published count.
+
+    Parameters
+    ----------
+    catalog : Catalog
+        The loaded catalog.
+
+    Returns
+    -------
+    set of str
+        Classes such as ``angular`` (Table 7).
+
+    Examples
+    --------
+    >>> from overcon_cli.data.catalog import load_catalog
+    >>> sorted(published_classes(load_catalog()))
+    ['angular']
+    """
     return {ref.cls for ref in catalog.published_counts}
 
 
@@ -59,6 +99,29 @@ def compare_with_paper(
 
     A reference is compared only when its class is listed and, for a total, every mobility the
     catalog allows is.
+
+    Parameters
+    ----------
+    catalog : Catalog
+        Holds the published counts.
+    bondings : sequence of Bonding
+        The listed bondings.
+    mobilities : sequence of int
+        The mobilities that were listed.
+
+    Returns
+    -------
+    list of Comparison
+        One per comparable figure, in the catalog's order.
+
+    Examples
+    --------
+    >>> from overcon_cli.data.catalog import load_catalog
+    >>> from overcon_cli.design.enumeration import enumerate_bondings
+    >>> cat = load_catalog()
+    >>> res = enumerate_bondings(cat, [2], ["angular"])
+    >>> compare_with_paper(cat, res.bondings, res.mobilities)
+    [Comparison(table=7, what='M = 2', computed=12, published=12)]
     """
     ms = set(mobilities)
     out = []

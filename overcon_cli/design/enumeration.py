@@ -50,6 +50,23 @@ class Bonding:
 
     The loop (with its relation as junction) is the identity; ``groups`` lists every group whose
     rule gives it, the first being the one its id names.
+
+    Parameters
+    ----------
+    groups : tuple of StructuralGroup
+        The structural groups (Table 5) that give the loop.
+    chain : EndEffectorChain
+        The end-effector chain bonded in (Table 6).
+    loop : Loop
+        The loop of n = M + 5 joints, its relation as junction.
+    mobility : int
+        The mobility M.
+    table : int
+        The paper's table of its class (7: angular, 8: linear-angular).
+    relation : Relation or None
+        The between-block relation (None when none builds the loop).
+    styles : dict of str to Style
+        Notation styles by name (``ascii``, ``unicode``).
     """
 
     groups: tuple[StructuralGroup, ...]
@@ -89,15 +106,63 @@ class Bonding:
         return (k, k % self.n + 1)
 
     def notation(self, style: str = "unicode") -> str:
-        """The paper-style notation of the loop."""
+        """The paper-style notation of the loop.
+
+        Parameters
+        ----------
+        style : str
+            Name of a catalog style (``ascii`` or ``unicode``).
+
+        Returns
+        -------
+        str
+            The structural-bonding notation, the end-effector link marked.
+
+        Examples
+        --------
+        >>> from overcon_cli.data.catalog import load_catalog
+        >>> enumerate_bondings(load_catalog(), [2], ["angular"]).bondings[0].notation("ascii")
+        '[$*$$]-[$$$$]'
+        """
         return self.loop.notation(self.styles[style])
 
     def conditions(self, style: str = "unicode", convention: str = "dh") -> tuple[str, ...]:
-        """Joint-numbered axis conditions (``dh``: sufficient DH; ``paper``: the paper's form)."""
+        """Joint-numbered axis conditions (``dh``: sufficient DH; ``paper``: the paper's form).
+
+        Parameters
+        ----------
+        style : str
+            Name of a catalog style (``ascii`` or ``unicode``).
+        convention : str
+            ``dh`` or ``paper``.
+
+        Returns
+        -------
+        tuple of str
+            The conditions (see :func:`~overcon_cli.model.conditions.loop_conditions`).
+
+        Raises
+        ------
+        DomainError
+            For an unknown ``convention``.
+
+        Examples
+        --------
+        >>> from overcon_cli.data.catalog import load_catalog
+        >>> enumerate_bondings(load_catalog(), [2], ["angular"]).bondings[0].conditions("ascii")[-1]
+        'alpha71 = alpha34'
+        """
         return self.loop.conditions(self.styles[style], convention)
 
     def to_record(self) -> dict[str, Any]:
-        """Plain-data form (the JSON schema of ``enumerate``)."""
+        """Plain-data form (the JSON schema of ``enumerate``).
+
+        Returns
+        -------
+        dict
+            Id, table, column, class, groups, chain, mobility, blocks, ee link, relation, the
+            notation in both styles and the conditions (DH in both styles, and the paper's form).
+        """
         rel = self.relation
         return {
             "id": self.id,
@@ -125,7 +190,19 @@ class Bonding:
 
 @dataclass(frozen=True)
 class Enumeration:
-    """The candidate bondings of the rule and its statistics."""
+    """The candidate bondings of the rule and its statistics.
+
+    Parameters
+    ----------
+    bondings : tuple of Bonding
+        The distinct candidates.
+    mobilities : tuple of int
+        The mobilities listed.
+    candidates : int
+        Candidates generated before any rejection.
+    rejected : dict of str to int
+        Rejected candidates by reason (block size, duplicate).
+    """
 
     bondings: tuple[Bonding, ...]
     mobilities: tuple[int, ...]

@@ -23,7 +23,19 @@ __all__ = ["Found", "all_ids", "find"]
 
 @dataclass(frozen=True)
 class Found:
-    """What an id names: ``kind`` is ``bonding`` or a catalog kind (``structural_groups``, ...)."""
+    """What an id names: ``kind`` is ``bonding`` or a catalog kind (``structural_groups``, ...).
+
+    Parameters
+    ----------
+    id : str
+        The id.
+    kind : str
+        ``bonding`` or the catalog kind of the entry.
+    bonding : Bonding, optional
+        The bonding, for ``kind == "bonding"``.
+    entry : dict, optional
+        The catalog entry, otherwise.
+    """
 
     id: str
     kind: str
@@ -36,12 +48,48 @@ def _bondings(catalog: Catalog) -> dict[str, Bonding]:
 
 
 def all_ids(catalog: Catalog) -> list[str]:
-    """Every id ``find`` resolves: bondings, then catalog entries."""
+    """Every id ``find`` resolves: bondings, then catalog entries.
+
+    Parameters
+    ----------
+    catalog : Catalog
+        The loaded catalog.
+
+    Returns
+    -------
+    list of str
+        Bonding ids in enumeration order, then catalog ids.
+    """
     return [*_bondings(catalog), *catalog.by_id()]
 
 
 def find(catalog: Catalog, ident: str) -> Found:
-    """Resolve ``ident``; raise :class:`DomainError` with the closest ids when nothing matches."""
+    """Resolve ``ident``; raise :class:`DomainError` with the closest ids when nothing matches.
+
+    Parameters
+    ----------
+    catalog : Catalog
+        The loaded catalog.
+    ident : str
+        A catalog id or a bonding id.
+
+    Returns
+    -------
+    Found
+        The entry (catalog ids first) or the bonding.
+
+    Raises
+    ------
+    DomainError
+        When nothing has that id (the message suggests up to three close ones).
+
+    Examples
+    --------
+    >>> from overcon_cli.data.catalog import load_catalog
+    >>> f = find(load_catalog(), "sg-4")
+    >>> f.kind, f.bonding is None
+    ('structural_groups', True)
+    """
     entries = catalog.by_id()
     if ident in entries:
         kind, entry = entries[ident]

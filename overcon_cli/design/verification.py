@@ -27,7 +27,23 @@ __all__ = ["Job", "matches", "select_jobs"]
 
 @dataclass(frozen=True)
 class Job:
-    """One loop to certify: a bonding, a structural group (M = 0) or a Table 9 example."""
+    """One loop to certify: a bonding, a structural group (M = 0) or a Table 9 example.
+
+    Parameters
+    ----------
+    id : str
+        Id of the bonding, group or example.
+    kind : str
+        ``bonding``, ``group`` or ``example``.
+    cls : str
+        Class of conditions (``angular`` or ``linear-angular``).
+    loop : Loop
+        The loop, its relation as junction.
+    expected : int
+        The mobility it must have.
+    bonding : Bonding, optional
+        The bonding, for ``kind == "bonding"``.
+    """
 
     id: str
     kind: str
@@ -37,16 +53,67 @@ class Job:
     bonding: Bonding | None = None
 
     def run(self, seed: int, trials: int, shapes: dict[str, Any] | None = None) -> Certification:
-        """Certify the loop on ``trials`` seeded random geometries of its relation."""
+        """Certify the loop on ``trials`` seeded random geometries of its relation.
+
+        Parameters
+        ----------
+        seed : int
+            Seed of the random geometry.
+        trials : int
+            Number of geometries.
+        shapes : dict, optional
+            Geometry shared between jobs of one loop shape (see
+            :func:`~overcon_cli.design.catalogue.certify_loop`).
+
+        Returns
+        -------
+        Certification
+            The verdict with its witness geometry and ground choices.
+        """
         return certify_loop(self.id, self.loop, self.expected, seed, trials, shapes)
 
     def describe(self) -> dict[str, Any]:
-        """What is being certified (merged into the ``verify`` record)."""
+        """What is being certified (merged into the ``verify`` record).
+
+        Returns
+        -------
+        dict
+            ``kind``, ``class`` and the number of ``joints``.
+
+        Examples
+        --------
+        >>> Job("sg-x", "group", "angular", Loop.of(("P", 3), ("S", 2)), 0).describe()
+        {'kind': 'group', 'class': 'angular', 'joints': 5}
+        """
         return {"kind": self.kind, "class": self.cls, "joints": self.loop.n}
 
 
 def matches(b: Bonding, group: int | None, column: str | None, pattern: str | None) -> bool:
-    """Whether a bonding passes the ``--group``, ``--column`` and ``--id`` filters."""
+    """Whether a bonding passes the ``--group``, ``--column`` and ``--id`` filters.
+
+    Parameters
+    ----------
+    b : Bonding
+        The bonding.
+    group : int or None
+        A structural group number (Table 5) one of its groups must have.
+    column : str or None
+        A column of Tables 7-8 (``a``..``d``) one of its groups must have.
+    pattern : str or None
+        A case-sensitive shell pattern its id must match.
+
+    Returns
+    -------
+    bool
+        True when every given filter passes (None passes).
+
+    Examples
+    --------
+    >>> from overcon_cli.data.catalog import load_catalog
+    >>> b = enumerate_bondings(load_catalog(), [2], ["angular"]).bondings[0]
+    >>> b.id, matches(b, 4, None, "sg4-*"), matches(b, None, "b", None)
+    ('sg4-M2-P3P4-e1', True, False)
+    """
     return (
         (group is None or any(g.number == group for g in b.groups))
         and (column is None or any(g.column == column for g in b.groups))
@@ -72,6 +139,25 @@ def select_jobs(
     pattern: str | None = None,
 ) -> list[Job]:
     """The loops to certify: the named ones, or every candidate bonding passing the filters.
+
+    Parameters
+    ----------
+    catalog : Catalog
+        The loaded catalog.
+    ids : sequence of str
+        Bonding, structural group or example ids (``9.1`` is ``ex-9.1``); when given, the
+        filters below are ignored.
+    mobilities : sequence of int, optional
+        Mobilities to enumerate (default: all).
+    classes : sequence of str, optional
+        Classes of conditions to enumerate (default: all).
+    group, column, pattern : optional
+        Filters of :func:`matches`.
+
+    Returns
+    -------
+    list of Job
+        In the order of ``ids``, or of the enumeration.
 
     Raises
     ------

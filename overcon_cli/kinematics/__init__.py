@@ -2,3 +2,5 @@
 
 Pure functions on numpy arrays; imports only :mod:`overcon_cli.model`.
 """
+
+__all__: list[str] = []

@@ -74,6 +74,26 @@ def dh_axes(
     """Axes (frame origins and z directions) of the frames ``F_1 .. F_k`` of a DH chain.
 
     ``a[i]``, ``alpha[i]`` are the link after joint ``i + 1``; ``d[i]``, ``theta[i]`` its joint.
+
+    Parameters
+    ----------
+    a, alpha : sequence of float
+        Common-normal lengths and signed twists (radians) of the links.
+    d, theta : sequence of float
+        Offsets and joint angles (radians) of the joints; ``len(theta)`` sets the number of axes.
+    base : (4, 4) array, optional
+        The frame ``F_1`` (default: the identity).
+
+    Returns
+    -------
+    points, dirs : (k, 3) arrays
+        Origin and ``z`` direction of each frame ``F_1 .. F_k``.
+
+    Examples
+    --------
+    >>> pts, dirs = dh_axes([1.0, 1.0], [0.0, np.pi / 2], [0.0, 0.5], [np.pi / 2, 0.0])
+    >>> pts.round(12).tolist(), dirs.round(12).tolist()
+    ([[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]], [[0.0, 0.0, 1.0], [0.0, 0.0, 1.0]])
     """
     f = np.eye(4) if base is None else np.asarray(base, dtype=float)
     pts, dirs = [], []
@@ -85,7 +105,20 @@ def dh_axes(
 
 
 def random_rigid(rng: np.random.Generator, scale: float = 1.0) -> Array:
-    """A random rigid motion (homogeneous 4 x 4)."""
+    """A random rigid motion (homogeneous 4 x 4).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Source of the rotation and translation.
+    scale : float
+        The translation's coordinates are uniform in ``[-scale, scale]``.
+
+    Returns
+    -------
+    (4, 4) array
+        A proper rotation and a translation.
+    """
     q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
     if np.linalg.det(q) < 0:
         q[:, 0] = -q[:, 0]
@@ -96,12 +129,52 @@ def random_rigid(rng: np.random.Generator, scale: float = 1.0) -> Array:
 
 
 def apply_rigid(m: Array, pts: Array, dirs: Array) -> tuple[Array, Array]:
-    """Apply a rigid motion to axis lines."""
+    """Apply a rigid motion to axis lines.
+
+    Parameters
+    ----------
+    m : (4, 4) array
+        Homogeneous rigid motion.
+    pts, dirs : (k, 3) arrays
+        A point and a direction of each line.
+
+    Returns
+    -------
+    points, dirs : (k, 3) arrays
+        The moved points and turned directions.
+
+    Examples
+    --------
+    >>> m = np.eye(4); m[:3, 3] = [1.0, 2.0, 3.0]
+    >>> [x.tolist() for x in apply_rigid(m, np.zeros((1, 3)), np.array([[1.0, 0, 0]]))]
+    [[[1.0, 2.0, 3.0]], [[1.0, 0.0, 0.0]]]
+    """
     return pts @ m[:3, :3].T + m[:3, 3], dirs @ m[:3, :3].T
 
 
 def line_frame(p: Array, w: Array, hint: Array) -> Array:
-    """A frame with origin ``p`` and ``z`` along ``w``."""
+    """A frame with origin ``p`` and ``z`` along ``w``.
+
+    Parameters
+    ----------
+    p : (3,) array
+        Origin.
+    w : (3,) array
+        Direction of ``z`` (any length).
+    hint : (3,) array
+        A direction not parallel to ``w``: ``x`` is along ``w x hint``.
+
+    Returns
+    -------
+    (4, 4) array
+        Homogeneous, right-handed frame.
+
+    Examples
+    --------
+    >>> m = line_frame(np.array([1.0, 2, 3]), np.array([0.0, 0, 2]), np.array([1.0, 0, 0]))
+    >>> m[:3, 0].tolist(), m[:3, 3].tolist()
+    ([0.0, 1.0, 0.0], [1.0, 2.0, 3.0])
+    """
     z = unit(w)
     x = unit(np.cross(z, hint))
     m = np.eye(4)
@@ -111,13 +184,51 @@ def line_frame(p: Array, w: Array, hint: Array) -> Array:
 
 
 def bennett_theta2(alpha: float, beta: float, theta1: float) -> float:
-    """Joint angle 2 of a Bennett 4R at joint angle 1."""
+    """Joint angle 2 of a Bennett 4R at joint angle 1.
+
+    From ``tan(theta1/2) tan(theta2/2) = sin((beta + alpha)/2) / sin((beta - alpha)/2)``.
+
+    Parameters
+    ----------
+    alpha, beta : float
+        Twists of the links ``a`` and ``b``, radians.
+    theta1 : float
+        Joint angle 1, radians.
+
+    Returns
+    -------
+    float
+        Joint angle 2, radians, in (-2 pi, 2 pi].
+
+    Examples
+    --------
+    >>> round(bennett_theta2(0.7, 1.9, 0.8), 6)
+    2.655862
+    """
     k = np.sin((beta + alpha) / 2.0) / np.sin((beta - alpha) / 2.0)
     return float(2.0 * np.arctan2(k, np.tan(theta1 / 2.0)))
 
 
 def bennett_b(a: float, alpha: float, beta: float) -> float:
-    """Second link length of a Bennett 4R: ``b = a sin(beta) / sin(alpha)``."""
+    """Second link length of a Bennett 4R: ``b = a sin(beta) / sin(alpha)``.
+
+    Parameters
+    ----------
+    a : float
+        First link length.
+    alpha, beta : float
+        Twists of the links ``a`` and ``b``, radians.
+
+    Returns
+    -------
+    float
+        The length ``b`` that meets the Bennett ratio.
+
+    Examples
+    --------
+    >>> round(bennett_b(1.0, np.pi / 6, np.pi / 2), 12)
+    2.0
+    """
     return float(a * np.sin(beta) / np.sin(alpha))
 
 
@@ -126,10 +237,32 @@ def bennett_axes(
 ) -> tuple[Array, Array]:
     """The four axes of a Bennett 4R at joint angle ``theta`` (joint 1), a closed configuration.
 
+    Parameters
+    ----------
+    a, b : float
+        Link lengths (``a12 = a34 = a``, ``a23 = a41 = b``).
+    alpha, beta : float
+        Twists, radians (``alpha12 = alpha34 = alpha``, ``alpha23 = alpha41 = beta``).
+    theta : float
+        Joint angle 1, radians.
+    base : (4, 4) array, optional
+        The frame of joint 1 (default: the identity).
+
+    Returns
+    -------
+    points, dirs : (4, 3) arrays
+        A point and the direction of each axis, in loop order.
+
     Raises
     ------
     DomainError
         If the Bennett ratio ``a / sin(alpha) = b / sin(beta)`` does not hold.
+
+    Examples
+    --------
+    >>> pts, dirs = bennett_axes(1.0, 0.7, bennett_b(1.0, 0.7, 1.9), 1.9, 0.8)
+    >>> pts.shape, dirs[0].tolist()
+    ((4, 3), [0.0, 0.0, 1.0])
     """
     if abs(a * np.sin(beta) - b * np.sin(alpha)) > 1e-9 * max(1.0, abs(a), abs(b)):
         raise DomainError("Bennett ratio a/sin(alpha) = b/sin(beta) violated")
@@ -142,6 +275,16 @@ def random_bennett(rng: np.random.Generator) -> tuple[float, float, float, float
 
     Twists stay away from 0, pi and from folding (``alpha = beta``, ``alpha + beta = pi``); the
     joint angle away from the folded poses.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Source of the dimensions and the pose.
+
+    Returns
+    -------
+    tuple of float
+        ``(a, alpha, b, beta, theta)``, the arguments of :func:`bennett_axes`.
     """
     while True:
         alpha, beta = rng.uniform(0.35, np.pi - 0.35, 2)
@@ -157,6 +300,18 @@ def mirror_triple(rng: np.random.Generator, alpha: float | None = None) -> tuple
 
     Intrinsically ``a12 = a23``, ``d2 = 0`` and ``alpha23 = -alpha12`` (signed DH twists);
     ``alpha = +-pi/2`` is the skew-perpendicular (T) triple.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Source of the free dimensions.
+    alpha : float, optional
+        The twist ``alpha12``, radians (default: random in [0.35, pi - 0.35]).
+
+    Returns
+    -------
+    points, dirs : (3, 3) arrays
+        A point and a unit direction of each axis, in order.
     """
     p2 = np.r_[rng.uniform(-1.0, 1.0, 2), 0.0]
     z2 = np.r_[unit(rng.normal(size=2)), 0.0]

@@ -101,7 +101,14 @@ class Certificate:
     paths: tuple[PathReport, ...] = field(default=(), repr=False)
 
     def to_record(self) -> dict[str, Any]:
-        """Plain-data summary."""
+        """Plain-data summary.
+
+        Returns
+        -------
+        dict
+            The mobilities, ``path_rad`` (rounded to 1e-6), locked joints, idle pairs, largest
+            residual, ``certified`` and ``reason`` (not ``n`` or the paths).
+        """
         return {
             "expected_mobility": self.expected_mobility,
             "instantaneous_mobility": self.instantaneous_mobility,
@@ -116,14 +123,50 @@ class Certificate:
 
 
 def moved_axes(points: Array, dirs: Array, th: Array) -> tuple[Array, Array]:
-    """Axes of the loop moved to the closed configuration ``th`` (points nearest the origin)."""
+    """Axes of the loop moved to the closed configuration ``th`` (points nearest the origin).
+
+    Parameters
+    ----------
+    points, dirs : (n, 3) arrays
+        The axes at the witness (``th = 0``), directions of unit length.
+    th : (n,) array
+        Joint angles relative to the witness.
+
+    Returns
+    -------
+    points, dirs : (n, 3) arrays
+        The point of each moved axis nearest the origin, and its direction.
+
+    Examples
+    --------
+    >>> pts, dirs = np.array([[1.0, 0, 0], [0, 1, 0]]), np.array([[0.0, 0, 1], [0, 0, 1]])
+    >>> p, w = moved_axes(pts, dirs, np.array([np.pi / 2, 0.0]))
+    >>> (p.round(12) + 0.0).tolist()   # axis 2 turned by 90 deg about axis 1
+    [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0]]
+    """
     _, J = closure_and_jacobian(twists(points, dirs), np.asarray(th, dtype=float))
     w, m = J[:3].T, J[3:].T
     return np.cross(w, m), w
 
 
 def coaxial_pairs(points: Array, dirs: Array) -> set[tuple[int, int]]:
-    """Pairs of joints (numbered from 1) whose axes lie on one line."""
+    """Pairs of joints (numbered from 1) whose axes lie on one line.
+
+    Parameters
+    ----------
+    points, dirs : (n, 3) arrays
+        A point and a unit direction of each axis.
+
+    Returns
+    -------
+    set of tuple of int
+        Pairs ``(i, j)``, ``i < j``, within :data:`COAXIAL_TOL` (positions relative to the loop size).
+
+    Examples
+    --------
+    >>> coaxial_pairs(np.array([[0.0, 0, 0], [0, 0, 2], [1, 0, 0]]), np.tile([0.0, 0, 1], (3, 1)))
+    {(1, 2)}
+    """
     n = len(points)
     size = max(1.0, float(np.ptp(points, axis=0).max()) if n else 1.0)
     out = set()
@@ -219,13 +262,51 @@ def certify(
 
 
 def finite_mobility(inst: int, paths: Sequence[PathReport]) -> int:
-    """The start mobility when some path kept the start rank over :data:`FINITE_RAD`, else 0."""
+    """The start mobility when some path kept the start rank over :data:`FINITE_RAD`, else 0.
+
+    Parameters
+    ----------
+    inst : int
+        Instantaneous mobility at the witness.
+    paths : sequence of PathReport
+        The followed paths.
+
+    Returns
+    -------
+    int
+        ``inst`` or 0.
+
+    Examples
+    --------
+    >>> from overcon_cli.kinematics.continuation import PathReport
+    >>> finite_mobility(2, [PathReport(1.0, False, 5, 0, 0.0, (1.0,), "")])
+    2
+    """
     return inst if any(p.turn >= FINITE_RAD for p in paths) else 0
 
 
 def legs(n: int, ee_link: int, ground_link: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
     """The joints of the two legs from the end-effector link to the ground link.
 
+    Parameters
+    ----------
+    n : int
+        Number of joints of the loop.
+    ee_link, ground_link : int
+        The end-effector and the ground link (link ``k`` joins joints ``k`` and ``k + 1``).
+
+    Returns
+    -------
+    tuple of tuple of int
+        The joints from the end effector to the ground, forward and backward along the loop.
+
+    Raises
+    ------
+    DomainError
+        If the two links are the same.
+
+    Examples
+    --------
     >>> legs(7, 1, 3)
     ((2, 3), (4, 5, 6, 7, 1))
     """
@@ -239,7 +320,26 @@ def legs(n: int, ee_link: int, ground_link: int) -> tuple[tuple[int, ...], tuple
 def kernel_samples(
     points: Array, dirs: Array, configs: Sequence[Sequence[float]]
 ) -> list[tuple[Array, Array]]:
-    """Jacobian and kernel basis at each closed configuration (for :func:`ee_dof_per_ground`)."""
+    """Jacobian and kernel basis at each closed configuration (for :func:`ee_dof_per_ground`).
+
+    Parameters
+    ----------
+    points, dirs : (n, 3) arrays
+        The axes at the witness.
+    configs : sequence of sequence of float
+        Closed configurations (joint angles relative to the witness).
+
+    Returns
+    -------
+    list of (array, array)
+        Per configuration, the (6, n) spatial Jacobian and an orthonormal basis of its kernel.
+
+    Examples
+    --------
+    >>> pts = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])   # planar 4R parallelogram
+    >>> [(J.shape, K.shape) for J, K in kernel_samples(pts, np.tile([0.0, 0, 1], (4, 1)), [[0.0] * 4])]
+    [((6, 4), (4, 1))]
+    """
     xis = twists(points, unit(dirs))
     out = []
     for th in configs:
@@ -249,7 +349,27 @@ def kernel_samples(
 
 
 def ee_dof_per_ground(samples: Sequence[tuple[Array, Array]], ee_link: int) -> dict[int, int]:
-    """End-effector DoF relative to every ground link, from :func:`kernel_samples`."""
+    """End-effector DoF relative to every ground link, from :func:`kernel_samples`.
+
+    Parameters
+    ----------
+    samples : sequence of (array, array)
+        Jacobians and kernel bases from :func:`kernel_samples` (at least one).
+    ee_link : int
+        The end-effector link.
+
+    Returns
+    -------
+    dict of int to int
+        For every other link, the largest rank over the samples of the map from the loop's motion
+        to the end-effector twist relative to it.
+
+    Examples
+    --------
+    >>> pts = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])   # planar 4R parallelogram
+    >>> ee_dof_per_ground(kernel_samples(pts, np.tile([0.0, 0, 1], (4, 1)), [[0.0] * 4]), 1)
+    {2: 1, 3: 1, 4: 1}
+    """
     n = samples[0][0].shape[1]
     out = {}
     for g in range(1, n + 1):
@@ -265,7 +385,25 @@ def ee_dof_per_ground(samples: Sequence[tuple[Array, Array]], ee_link: int) -> d
 
 
 def to_witness(points: Array, dirs: Array, ee_link: int | None) -> dict[str, Any]:
-    """The witness: axes ``[px, py, pz, ux, uy, uz]`` in loop order and the ee link's joints."""
+    """The witness: axes ``[px, py, pz, ux, uy, uz]`` in loop order and the ee link's joints.
+
+    Parameters
+    ----------
+    points, dirs : (n, 3) arrays
+        A point and a direction of each axis (normalised here).
+    ee_link : int or None
+        The end-effector link.
+
+    Returns
+    -------
+    dict
+        ``{"axes": [[px, py, pz, ux, uy, uz], ...], "ee_link": [k, k + 1] or None}``.
+
+    Examples
+    --------
+    >>> to_witness(np.zeros((2, 3)), np.array([[0.0, 0, 2], [1, 0, 0]]), 2)
+    {'axes': [[0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0, 0.0, 0.0]], 'ee_link': [2, 1]}
+    """
     n = len(points)
     u = unit(np.asarray(dirs, dtype=float))
     axes = [
@@ -277,7 +415,29 @@ def to_witness(points: Array, dirs: Array, ee_link: int | None) -> dict[str, Any
 
 
 def from_witness(d: Mapping[str, Any]) -> tuple[Array, Array]:
-    """Points and unit directions of a witness's axes."""
+    """Points and unit directions of a witness's axes.
+
+    Parameters
+    ----------
+    d : mapping
+        A witness as :func:`to_witness` writes it (only ``axes`` is read).
+
+    Returns
+    -------
+    points, dirs : (n, 3) arrays
+        A point and a unit direction of each axis.
+
+    Raises
+    ------
+    DomainError
+        If the axes are not rows of six numbers.
+
+    Examples
+    --------
+    >>> pts, dirs = from_witness({"axes": [[1, 2, 3, 0, 0, 2]]})
+    >>> pts.tolist(), dirs.tolist()
+    ([[1.0, 2.0, 3.0]], [[0.0, 0.0, 1.0]])
+    """
     a = np.asarray(d["axes"], dtype=float)
     if a.ndim != 2 or a.shape[1] != 6:
         raise DomainError("witness axes must be rows [px, py, pz, ux, uy, uz]")

@@ -52,6 +52,8 @@ class StepControl:
         First, smallest and largest predictor step.
     grow : float
         Factor applied after a step whose corrector needed at most ``fast_iters`` iterations.
+    fast_iters : int
+        Corrector iterations up to which a step counts as fast.
     max_newton : int
         Corrector iterations before a step counts as failed.
     drift : float
@@ -116,10 +118,28 @@ class PathReport:
 def correct(xis: Array, th: Array, max_newton: int) -> tuple[Array, bool, int, float, Array]:
     """Newton corrector onto the closure with a truncated pseudo-inverse.
 
+    Parameters
+    ----------
+    xis : (n, 6) array
+        Reference joint twists.
+    th : (n,) array
+        Start point (joint angles relative to the reference configuration).
+    max_newton : int
+        Iteration budget.
+
     Returns
     -------
     theta, converged, iterations, residual, jacobian
         ``jacobian`` is evaluated at the returned ``theta``.
+
+    Examples
+    --------
+    >>> from overcon_cli.kinematics.screws import twists
+    >>> pts = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    >>> xis = twists(pts, np.tile([0.0, 0, 1], (4, 1)))
+    >>> th, ok, iters, res, _ = correct(xis, np.array([0.1, 0.0, 0.0, 0.0]), 8)
+    >>> ok, iters, th.round(12).tolist()
+    (True, 1, [0.025, -0.025, 0.025, -0.025])
     """
     res = float("inf")
     for it in range(max_newton + 1):

@@ -31,6 +31,18 @@ CONSTRUCTIBLE = frozenset({"P", "S"})
 def random_axes(loop: Loop, rng: np.random.Generator) -> tuple[Array, Array]:
     """Axis points and unit directions satisfying the loop's angular blocks.
 
+    Parameters
+    ----------
+    loop : Loop
+        A loop of P and S blocks.
+    rng : numpy.random.Generator
+        Source of the directions, points and centres.
+
+    Returns
+    -------
+    points, dirs : (n, 3) arrays
+        A point and a unit direction of each joint axis, in joint order.
+
     Raises
     ------
     NotConstructible

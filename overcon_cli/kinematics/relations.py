@@ -193,7 +193,20 @@ BUILDERS: dict[str, Builder] = {
 
 
 def applies(relation: str, loop: Loop) -> bool:
-    """Whether ``relation`` can build this loop's blocks (kinds and sizes)."""
+    """Whether ``relation`` can build this loop's blocks (kinds and sizes).
+
+    Parameters
+    ----------
+    relation : str
+        A key of :data:`BUILDERS`.
+    loop : Loop
+        The loop.
+
+    Returns
+    -------
+    bool
+        False when :func:`build` raises :class:`NotConstructible` (unknown relation included).
+    """
     try:
         build(loop, relation, np.random.default_rng(0))
     except NotConstructible:
@@ -203,6 +216,20 @@ def applies(relation: str, loop: Loop) -> bool:
 
 def build(loop: Loop, relation: str, rng: np.random.Generator) -> tuple[Array, Array]:
     """Witness axes of ``loop`` under ``relation`` (a key of :data:`BUILDERS`).
+
+    Parameters
+    ----------
+    loop : Loop
+        The loop; only its blocks' kinds and sizes are used.
+    relation : str
+        The between-block relation.
+    rng : numpy.random.Generator
+        Source of every free parameter.
+
+    Returns
+    -------
+    points, dirs : (n, 3) arrays
+        A point and a unit direction of each joint axis, in joint order, at a closed configuration.
 
     Raises
     ------

@@ -26,6 +26,18 @@ RANK_TOL = 1e-8
 def unit(v: Array) -> Array:
     """Normalise along the last axis.
 
+    Parameters
+    ----------
+    v : array
+        Vectors along the last axis (none of them zero).
+
+    Returns
+    -------
+    array
+        The unit vectors, same shape.
+
+    Examples
+    --------
     >>> unit(np.array([3.0, 4.0, 0.0])).tolist()
     [0.6, 0.8, 0.0]
     """
@@ -34,13 +46,45 @@ def unit(v: Array) -> Array:
 
 
 def twists(pts: Array, dirs: Array) -> Array:
-    """Joint twists ``(w, p x w)``, one row per joint."""
+    """Joint twists ``(w, p x w)``, one row per joint.
+
+    Parameters
+    ----------
+    pts : (n, 3) array
+        A point of each axis.
+    dirs : (n, 3) array
+        The unit direction of each axis.
+
+    Returns
+    -------
+    (n, 6) array
+        Direction and moment of each axis.
+
+    Examples
+    --------
+    >>> twists(np.array([[1.0, 0, 0]]), np.array([[0.0, 0, 1]])).tolist()
+    [[0.0, 0.0, 1.0, 0.0, -1.0, 0.0]]
+    """
     return np.hstack([dirs, np.cross(pts, dirs)])
 
 
 def screw_rank(pts: Array, dirs: Array) -> int:
     """Rank of a set of joint screws (dependent screws give a rank below their number).
 
+    Parameters
+    ----------
+    pts : (n, 3) array
+        A point of each axis.
+    dirs : (n, 3) array
+        The unit direction of each axis.
+
+    Returns
+    -------
+    int
+        Numerical rank of the twists (singular values above :data:`RANK_TOL`, relative); 0 for none.
+
+    Examples
+    --------
     >>> screw_rank(np.array([[0.0, 0, 0], [1, 0, 0]]), np.array([[0.0, 0, 1], [0, 0, 1]]))
     2
     """
@@ -51,7 +95,26 @@ def screw_rank(pts: Array, dirs: Array) -> int:
 
 
 def rank_and_kernel(J: Array) -> tuple[int, Array]:
-    """Numerical rank of a Jacobian and an orthonormal basis of its kernel (columns)."""
+    """Numerical rank of a Jacobian and an orthonormal basis of its kernel (columns).
+
+    Parameters
+    ----------
+    J : (m, n) array
+        The matrix.
+
+    Returns
+    -------
+    rank : int
+        Singular values above :data:`RANK_TOL` (relative to the largest, at least 1).
+    kernel : (n, n - rank) array
+        Orthonormal kernel basis, one vector per column.
+
+    Examples
+    --------
+    >>> r, K = rank_and_kernel(np.array([[1.0, 0, 0], [0, 1, 0]]))
+    >>> r, np.abs(K).ravel().tolist()
+    (2, [0.0, 0.0, 1.0])
+    """
     _, s, vt = np.linalg.svd(J)
     r = int((s > RANK_TOL * max(1.0, float(s[0]))).sum()) if s.size else 0
     return r, vt[r:].T
@@ -76,6 +139,14 @@ def closure_and_jacobian(xis: Array, th: Array) -> tuple[Array, Array]:
         Rotation vector and translation of ``g_1 ... g_n`` (zero when the loop closes).
     J : (6, n) array
         Spatial Jacobian.
+
+    Examples
+    --------
+    >>> pts = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    >>> xis = twists(pts, np.tile([0.0, 0, 1], (4, 1)))
+    >>> e, J = closure_and_jacobian(xis, np.zeros(4))
+    >>> float(np.linalg.norm(e)), bool(np.allclose(J, xis.T))
+    (0.0, True)
     """
     n = len(th)
     w, v = xis[:, :3], xis[:, 3:]

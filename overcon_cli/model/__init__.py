@@ -2,3 +2,5 @@
 
 Nothing here reads files or prints; every other layer builds on it.
 """
+
+__all__: list[str] = []

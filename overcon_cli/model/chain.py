@@ -50,6 +50,13 @@ def loop_graph(loop: Loop, attrs: Mapping[str, Any] | None = None) -> nx.Graph:
     -------
     networkx.Graph
         ``n`` nodes (links) and ``n`` edges (joints).
+
+    Examples
+    --------
+    >>> from overcon_cli.model.loop import Loop
+    >>> g = loop_graph(Loop.of(("S", 2), ("P", 3)), {"id": "x"})
+    >>> g.number_of_nodes(), g.graph["n"], g.graph["id"]
+    (5, 5, 'x')
     """
     n = loop.n
     g = nx.Graph(n=n, **dict(attrs or {}))
@@ -65,6 +72,18 @@ def loop_graph(loop: Loop, attrs: Mapping[str, Any] | None = None) -> nx.Graph:
 def graph_loop(g: nx.Graph) -> Loop:
     """Rebuild the :class:`Loop` a graph of :func:`loop_graph` describes.
 
+    Parameters
+    ----------
+    g : networkx.Graph
+        A graph built by :func:`loop_graph`.
+
+    Returns
+    -------
+    Loop
+        The loop with the graph's blocks, end-effector link, junction tag and ground link.
+
+    Examples
+    --------
     >>> lp = Loop.of(("P", 3), ("S", 4), ee_link=2, junction="none")
     >>> graph_loop(loop_graph(lp)) == lp
     True
@@ -82,17 +101,68 @@ def graph_loop(g: nx.Graph) -> Loop:
 
 
 def joint_kinds(g: nx.Graph) -> list[str]:
-    """Joint kinds in joint order."""
+    """Joint kinds in joint order.
+
+    Parameters
+    ----------
+    g : networkx.Graph
+        A graph built by :func:`loop_graph`.
+
+    Returns
+    -------
+    list of str
+        The ``kind`` tag of each joint (edge), joints 1..n.
+
+    Examples
+    --------
+    >>> from overcon_cli.model.loop import Loop
+    >>> joint_kinds(loop_graph(Loop.of(("S", 2), ("P", 3))))
+    ['S', 'S', 'P', 'P', 'P']
+    """
     edges = sorted(g.edges(data=True), key=lambda e: int(e[2]["joint"]))
     return [str(d["kind"]) for _, _, d in edges]
 
 
 def is_isomorphic(g1: nx.Graph, g2: nx.Graph) -> bool:
-    """Isomorphism of tagged chains: joint kinds, link roles and junction tags must match."""
+    """Isomorphism of tagged chains: joint kinds, link roles and junction tags must match.
+
+    Parameters
+    ----------
+    g1, g2 : networkx.Graph
+        Graphs built by :func:`loop_graph`.
+
+    Returns
+    -------
+    bool
+        Whether some link bijection maps one graph onto the other, keeping every tag.
+
+    Examples
+    --------
+    >>> from overcon_cli.model.loop import Loop
+    >>> is_isomorphic(loop_graph(Loop.of(("P", 3), ("S", 3))), loop_graph(Loop.of(("S", 3), ("P", 3))))
+    True
+    """
     return bool(nx.is_isomorphic(g1, g2, node_match=_NODE_MATCH, edge_match=_EDGE_MATCH))
 
 
 def automorphisms(g: nx.Graph) -> list[dict[int, int]]:
-    """All tag-preserving automorphisms (as link maps)."""
+    """All tag-preserving automorphisms (as link maps).
+
+    Parameters
+    ----------
+    g : networkx.Graph
+        A graph built by :func:`loop_graph`.
+
+    Returns
+    -------
+    list of dict
+        One ``{link: image link}`` map per automorphism, the identity included.
+
+    Examples
+    --------
+    >>> from overcon_cli.model.loop import Loop
+    >>> len(automorphisms(loop_graph(Loop.of(("P", 3), ("S", 3)))))
+    2
+    """
     gm = iso.GraphMatcher(g, g, node_match=_NODE_MATCH, edge_match=_EDGE_MATCH)
     return list(gm.isomorphisms_iter())

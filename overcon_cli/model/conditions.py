@@ -40,6 +40,20 @@ CONVENTIONS = ("dh", "paper")
 def dh_label(i: int, n: int) -> str:
     """Loop-direction label of link ``i`` (from joint ``i`` to ``i + 1``).
 
+    Parameters
+    ----------
+    i : int
+        Link number, 1..n.
+    n : int
+        Number of joints of the loop.
+
+    Returns
+    -------
+    str
+        The two joint numbers in loop order, comma-separated once one of them has two digits.
+
+    Examples
+    --------
     >>> dh_label(7, 7), dh_label(3, 7), dh_label(9, 10), dh_label(10, 10)
     ('71', '34', '9,10', '10,1')
     """
@@ -50,6 +64,18 @@ def dh_label(i: int, n: int) -> str:
 def paper_label(i: int, j: int) -> str:
     """The paper's label of the link joining joints i and j (sorted: the closing link is ``17``).
 
+    Parameters
+    ----------
+    i, j : int
+        The two joint numbers, in either order.
+
+    Returns
+    -------
+    str
+        The sorted joint numbers, comma-separated once one of them has two digits.
+
+    Examples
+    --------
     >>> paper_label(7, 1), paper_label(9, 10)
     ('17', '9,10')
     """
@@ -265,6 +291,31 @@ def loop_conditions(loop: Loop, convention: str = "dh") -> list[str]:
 
     ``dh`` needs a relation the module knows (``loop.junction``); a loop without one (a candidate
     no relation covers) gets its block conditions in the paper's form only.
+
+    Parameters
+    ----------
+    loop : Loop
+        The loop; its ``junction`` names the between-block relation (a key of :data:`DH_RELATIONS`).
+    convention : str
+        ``dh`` (sufficient Denavit-Hartenberg conditions) or ``paper`` (the form of Table 5).
+
+    Returns
+    -------
+    list of str
+        One equation (or equality chain) per item, in ASCII.
+
+    Raises
+    ------
+    DomainError
+        For an unknown ``convention``.
+
+    Examples
+    --------
+    >>> from overcon_cli.model.loop import Loop
+    >>> loop_conditions(Loop.of(("P", 3), ("P", 4), junction="pp-equal-twist"), "paper")[-1]
+    'alpha34 = alpha17'
+    >>> loop_conditions(Loop.of(("S", 3), ("P", 4)), "dh")
+    ['a12 = a23 = 0', 'd1 = d2 = d3', 'alpha45 = alpha56 = alpha67 = 0']
     """
     if convention not in CONVENTIONS:
         raise DomainError(f"unknown convention {convention!r} (known: {', '.join(CONVENTIONS)})")

@@ -65,6 +65,13 @@ def escape_for_line(text: object, limit: int = VALUE_LIMIT) -> str:
     str
         A string without line breaks or control characters, at most ``limit`` long.
 
+    Raises
+    ------
+    ValueError
+        If ``limit < 1``.
+
+    Examples
+    --------
     >>> escape_for_line("a\\tb\\u202ec")
     'a\\\\tb\\\\u202ec'
     >>> escape_for_line("x" * 10, 5)
@@ -103,6 +110,20 @@ def short_repr(value: object, limit: int = VALUE_LIMIT) -> str:
     to print is described by its size); containers by their size only. Never raises and never
     walks a container.
 
+    Parameters
+    ----------
+    value : object
+        The value to describe.
+    limit : int
+        Maximum length of an escaped string or number (at least 3 is used).
+
+    Returns
+    -------
+    str
+        The one-line description.
+
+    Examples
+    --------
     >>> short_repr("a\\nb"), short_repr(10**5000), short_repr([1, [2]]), short_repr(1.5)
     ("'a\\\\nb'", '<integer of about 5001 digits>', 'a list of 2 items', '1.5')
     """
@@ -134,7 +155,30 @@ def _path_text(path: object) -> str:
 
 
 def one_line(text: object, limit: int = REASON_LIMIT) -> str:
-    """:func:`escape_for_line` with the length of a message part (a reason) by default."""
+    """:func:`escape_for_line` with the length of a message part (a reason) by default.
+
+    Parameters
+    ----------
+    text : object
+        The text; anything else is converted with ``str`` first.
+    limit : int
+        Maximum length of the result (>= 1).
+
+    Returns
+    -------
+    str
+        The escaped, truncated text.
+
+    Raises
+    ------
+    ValueError
+        If ``limit < 1``.
+
+    Examples
+    --------
+    >>> one_line("a\\nb"), one_line(KeyError("k"))
+    ('a\\\\nb', "'k'")
+    """
     return escape_for_line(text if isinstance(text, str) else str(text), limit)
 
 
@@ -145,6 +189,17 @@ class OverconError(Exception):
 class CatalogError(OverconError):
     """A catalog file is missing, unreadable or violates the schema or an invariant.
 
+    Parameters
+    ----------
+    file : str
+        The catalog file.
+    entry : str or None
+        Id of the offending entry, if any.
+    reason : str
+        What is wrong.
+
+    Examples
+    --------
     >>> str(CatalogError("catalog/x.yaml", "sg-1", "missing key 'blocks'"))
     "catalog/x.yaml: entry 'sg-1': missing key 'blocks'"
     """
@@ -160,6 +215,17 @@ class CatalogError(OverconError):
 class InputError(OverconError):
     """A user input file is malformed: names the file, the key and the reason.
 
+    Parameters
+    ----------
+    file : str, bytes or os.PathLike
+        The input file (bytes are decoded as the file system does).
+    key : str or None
+        The offending key, if any.
+    reason : str
+        What is wrong.
+
+    Examples
+    --------
     >>> str(InputError("p.yaml", "a24", "must be a number"))
     'p.yaml: a24: must be a number'
     """

@@ -37,6 +37,20 @@ __all__ = ["Block", "Loop", "joint_links", "link_joints"]
 def link_joints(link: int, n: int) -> tuple[int, int]:
     """The two joints a link joins.
 
+    Parameters
+    ----------
+    link : int
+        Link number, 1..n (link ``i`` runs from joint ``i`` to joint ``i + 1``).
+    n : int
+        Number of joints of the loop.
+
+    Returns
+    -------
+    tuple of int
+        ``(link, link % n + 1)``.
+
+    Examples
+    --------
     >>> link_joints(7, 7)
     (7, 1)
     """
@@ -46,6 +60,20 @@ def link_joints(link: int, n: int) -> tuple[int, int]:
 def joint_links(joint: int, n: int) -> tuple[int, int]:
     """The two links a joint connects (the link before it and the link after it).
 
+    Parameters
+    ----------
+    joint : int
+        Joint number, 1..n.
+    n : int
+        Number of joints of the loop.
+
+    Returns
+    -------
+    tuple of int
+        ``(link before, link after)``.
+
+    Examples
+    --------
     >>> joint_links(1, 7)
     (7, 1)
     """
@@ -98,6 +126,22 @@ class Loop:
     def of(cls, *spec: tuple[str, int], ee_link: int | None = None, junction: str = "none") -> Loop:
         """Build a loop from ``(kind, size)`` pairs, numbering the joints from 1.
 
+        Parameters
+        ----------
+        *spec : tuple of (str, int)
+            Block kind and number of joints, blocks in loop order.
+        ee_link : int, optional
+            The end-effector link.
+        junction : str
+            Tag of the links joining two blocks.
+
+        Returns
+        -------
+        Loop
+            The loop, without a ground link.
+
+        Examples
+        --------
         >>> Loop.of(("S", 3), ("P", 2)).blocks[1]
         Block(kind='P', joints=(4, 5))
         """
@@ -131,16 +175,66 @@ class Loop:
         return tuple(out)
 
     def link_role(self, link: int) -> str:
-        """``ee``, ``ground`` or ``link``."""
+        """``ee``, ``ground`` or ``link``.
+
+        Parameters
+        ----------
+        link : int
+            Link number, 1..n.
+
+        Returns
+        -------
+        str
+            The role of the link.
+
+        Examples
+        --------
+        >>> lp = Loop.of(("P", 3), ("S", 4), ee_link=1).with_ground(4)
+        >>> lp.link_role(1), lp.link_role(4), lp.link_role(2)
+        ('ee', 'ground', 'link')
+        """
         return "ee" if link == self.ee_link else "ground" if link == self.ground_link else "link"
 
     def link_junction(self, link: int) -> str:
-        """The junction tag of a link joining two blocks, else ``""``."""
+        """The junction tag of a link joining two blocks, else ``""``.
+
+        Parameters
+        ----------
+        link : int
+            Link number, 1..n.
+
+        Returns
+        -------
+        str
+            ``self.junction`` when the link's two joints lie in different blocks, else ``""``.
+
+        Examples
+        --------
+        >>> lp = Loop.of(("P", 3), ("S", 4), junction="x")
+        >>> lp.link_junction(3), lp.link_junction(2)
+        ('x', '')
+        """
         j1, j2 = link_joints(link, self.n)
         return self.junction if self.block_index[j1 - 1] != self.block_index[j2 - 1] else ""
 
     def block_of(self, joint: int) -> Block:
-        """The block a joint belongs to."""
+        """The block a joint belongs to.
+
+        Parameters
+        ----------
+        joint : int
+            Joint number, 1..n.
+
+        Returns
+        -------
+        Block
+            The block holding the joint.
+
+        Examples
+        --------
+        >>> Loop.of(("P", 3), ("S", 4)).block_of(5)
+        Block(kind='S', joints=(4, 5, 6, 7))
+        """
         return self.blocks[self.block_index[joint - 1]]
 
     def canonical_form(self) -> tuple[str, ...]:
@@ -149,6 +243,13 @@ class Loop:
         The sequence alternates joint kind and the tag of the link after that joint
         (``role/junction``); equal forms mean the same architecture.
 
+        Returns
+        -------
+        tuple of str
+            ``2 n`` items, the least over the 2n rotations and reflections.
+
+        Examples
+        --------
         >>> Loop.of(("P", 2), ("S", 3)).canonical_form()[:4]
         ('P', 'link/', 'P', 'link/none')
         """
@@ -164,6 +265,13 @@ class Loop:
     def symmetries(self) -> list[dict[int, int]]:
         """The rotations and reflections of the loop that keep every tag (as link maps).
 
+        Returns
+        -------
+        list of dict
+            One ``{link: image link}`` map per symmetry, the identity first.
+
+        Examples
+        --------
         >>> len(Loop.of(("P", 4), ("P", 3), ee_link=2, junction="x").symmetries())
         2
         """
@@ -188,24 +296,92 @@ class Loop:
         return out
 
     def graph(self) -> nx.Graph:
-        """The tagged networkx graph of the loop (see :mod:`overcon_cli.model.chain`)."""
+        """The tagged networkx graph of the loop (see :mod:`overcon_cli.model.chain`).
+
+        Returns
+        -------
+        networkx.Graph
+            :func:`~overcon_cli.model.chain.loop_graph` of the loop.
+
+        Examples
+        --------
+        >>> Loop.of(("P", 3), ("S", 4)).graph().number_of_edges()
+        7
+        """
         from overcon_cli.model.chain import loop_graph
 
         return loop_graph(self)
 
     def notation(self, style: Style) -> str:
-        """Structural-bonding notation in a style (see :mod:`overcon_cli.model.notation`)."""
+        """Structural-bonding notation in a style (see :mod:`overcon_cli.model.notation`).
+
+        Parameters
+        ----------
+        style : Style
+            Block marks and typography.
+
+        Returns
+        -------
+        str
+            The notation, blocks in loop order, the end-effector link marked.
+
+        Raises
+        ------
+        DomainError
+            For a block kind the style has no mark for.
+        """
         from overcon_cli.model.notation import loop_notation
 
         return loop_notation(self, style)
 
     def conditions(self, style: Style, convention: str = "dh") -> tuple[str, ...]:
-        """Joint-numbered axis conditions (``convention`` ``dh`` or ``paper``)."""
+        """Joint-numbered axis conditions (``convention`` ``dh`` or ``paper``).
+
+        Parameters
+        ----------
+        style : Style
+            Typography of the conditions (``ascii`` or ``unicode``).
+        convention : str
+            ``dh`` (sufficient DH conditions) or ``paper`` (the form of Table 5).
+
+        Returns
+        -------
+        tuple of str
+            The conditions (see :func:`~overcon_cli.model.conditions.loop_conditions`).
+
+        Raises
+        ------
+        DomainError
+            For an unknown ``convention``.
+
+        Examples
+        --------
+        >>> from overcon_cli.model.notation import Style
+        >>> lp = Loop.of(("P", 3), ("P", 4), junction="pp-equal-twist")
+        >>> lp.conditions(Style("unicode", {}, "*", "-"))[-1]
+        'α71 = α34'
+        """
         from overcon_cli.model.conditions import loop_conditions
         from overcon_cli.model.notation import styled
 
         return tuple(styled(c, style) for c in loop_conditions(self, convention))
 
     def with_ground(self, ground_link: int | None) -> Loop:
-        """The same loop with a ground link chosen."""
+        """The same loop with a ground link chosen.
+
+        Parameters
+        ----------
+        ground_link : int or None
+            The ground link, or None for none.
+
+        Returns
+        -------
+        Loop
+            A copy with ``ground_link`` set.
+
+        Examples
+        --------
+        >>> Loop.of(("P", 3), ("S", 4)).with_ground(4).ground_link
+        4
+        """
         return Loop(self.blocks, self.ee_link, self.junction, ground_link)

@@ -42,6 +42,23 @@ def _check_count(name: str, value: int) -> None:
 def general_constraint(lam: int) -> int:
     """General constraint d = 6 - lambda (Eq. 27).
 
+    Parameters
+    ----------
+    lam : int
+        Space or subspace number lambda, 2..6.
+
+    Returns
+    -------
+    int
+        The general constraint d.
+
+    Raises
+    ------
+    DomainError
+        If lambda is not in 2..6.
+
+    Examples
+    --------
     >>> general_constraint(6), general_constraint(2)
     (0, 4)
     >>> general_constraint(7)
@@ -56,6 +73,27 @@ def general_constraint(lam: int) -> int:
 def mobility(d: int, loops: int, dofs: Sequence[int]) -> int:
     """Structural mobility M = (d - 6) L + sum f_i (Eq. 28).
 
+    Parameters
+    ----------
+    d : int
+        General constraint.
+    loops : int
+        Number of independent loops L.
+    dofs : sequence of int
+        Degrees of freedom f_i of the joints.
+
+    Returns
+    -------
+    int
+        The mobility M.
+
+    Raises
+    ------
+    DomainError
+        If ``loops`` or a joint DoF is negative.
+
+    Examples
+    --------
     >>> mobility(1, 1, [1, 1, 1, 1, 1])
     0
     """
@@ -68,6 +106,25 @@ def mobility(d: int, loops: int, dofs: Sequence[int]) -> int:
 def group_dof_sum(d: int, loops: int) -> int:
     """DoF sum of a structural group, sum f = (6 - d) L (Eq. 29).
 
+    Parameters
+    ----------
+    d : int
+        General constraint.
+    loops : int
+        Number of independent loops L.
+
+    Returns
+    -------
+    int
+        The sum of the joint DoF that gives the group mobility zero.
+
+    Raises
+    ------
+    DomainError
+        If ``loops`` is negative.
+
+    Examples
+    --------
     >>> group_dof_sum(1, 2)
     10
     """
@@ -78,6 +135,25 @@ def group_dof_sum(d: int, loops: int) -> int:
 def group_joint_count(d: int, loops: int) -> int:
     """Joint count of a structural group of 1-DoF joints, j = (6 - d) L (Eq. 30).
 
+    Parameters
+    ----------
+    d : int
+        General constraint.
+    loops : int
+        Number of independent loops L.
+
+    Returns
+    -------
+    int
+        The number of joints j.
+
+    Raises
+    ------
+    DomainError
+        If ``loops`` is negative.
+
+    Examples
+    --------
     >>> group_joint_count(2, 1)
     4
     """
@@ -91,6 +167,27 @@ def ee_chain_mobility_general(
 
     ``branch_loops`` holds (f_L, lambda_L) pairs.
 
+    Parameters
+    ----------
+    lam_e : int
+        Subspace number lambda_e of the end effector, 2..6.
+    single_dofs : sequence of int
+        DoF f_s of the single pairs (outside the branch loops).
+    branch_loops : sequence of (int, int)
+        One ``(f_L, lambda_L)`` pair per branch loop: its DoF sum and its subspace number.
+
+    Returns
+    -------
+    int
+        The end-effector chain mobility Me.
+
+    Raises
+    ------
+    DomainError
+        If lambda_e is not in 2..6.
+
+    Examples
+    --------
     >>> ee_chain_mobility_general(5, [1, 1], [(4, 3)])
     8
     """
@@ -101,6 +198,25 @@ def ee_chain_mobility_general(
 def ee_chain_mobility(sum_f: int, lam_e: int) -> int:
     """Me = lambda_e + sum f_i for a chain without branch loops (Eq. 32 -> Eq. 34).
 
+    Parameters
+    ----------
+    sum_f : int
+        DoF sum of the chain's pairs.
+    lam_e : int
+        Subspace number lambda_e of the end effector, 2..6 (5 gives Eq. 34, Table 6).
+
+    Returns
+    -------
+    int
+        The end-effector chain mobility Me.
+
+    Raises
+    ------
+    DomainError
+        If lambda_e is not in 2..6 or ``sum_f`` is negative.
+
+    Examples
+    --------
     >>> [ee_chain_mobility(k, 5) for k in range(6)]
     [5, 6, 7, 8, 9, 10]
     """
@@ -112,6 +228,29 @@ def ee_chain_mobility(sum_f: int, lam_e: int) -> int:
 def manipulator_mobility(me: int, lam: int, q: int = 0, jp: int = 0) -> int:
     """Manipulator mobility M = Me - lambda + q - j_p (Eq. 33).
 
+    Parameters
+    ----------
+    me : int
+        End-effector chain mobility Me.
+    lam : int
+        Subspace number lambda of the structural group, 2..6.
+    q : int
+        Number of redundant links.
+    jp : int
+        Number of passive joints j_p.
+
+    Returns
+    -------
+    int
+        The manipulator mobility M.
+
+    Raises
+    ------
+    DomainError
+        If lambda is not in 2..6 or ``q`` or ``jp`` is negative.
+
+    Examples
+    --------
     >>> manipulator_mobility(10, 5)
     5
     """
@@ -123,7 +262,27 @@ def manipulator_mobility(me: int, lam: int, q: int = 0, jp: int = 0) -> int:
 
 @dataclass(frozen=True)
 class DesignStep:
-    """Result of the design procedure of Section 4 for given lambda and loop count."""
+    """Result of the design procedure of Section 4 for given lambda and loop count.
+
+    Parameters
+    ----------
+    lam : int
+        Subspace number lambda.
+    loops : int
+        Number of loops L.
+    d : int
+        General constraint (Eq. 27).
+    group_joints : int
+        Joints j of a structural group (Eq. 30).
+    mobility : int, optional
+        Mobility M of the given joint DoF (Eq. 28).
+    ee_joints : int, optional
+        Joints of the end-effector chain.
+    me : int, optional
+        End-effector chain mobility Me (Eq. 34 for lambda = 5).
+    bonding_mobility : int, optional
+        Manipulator mobility Me - lambda (Eq. 33).
+    """
 
     lam: int
     loops: int
@@ -135,7 +294,19 @@ class DesignStep:
     bonding_mobility: int | None = None
 
     def to_record(self) -> dict[str, int | None]:
-        """The quantities of the step, keyed as in the README's schema."""
+        """The quantities of the step, keyed as in the README's schema.
+
+        Returns
+        -------
+        dict
+            ``lambda``, ``loops``, ``d``, ``group_joints``, ``mobility``, ``ee_joints``, ``me`` and
+            ``bonding_mobility`` (None where not computed).
+
+        Examples
+        --------
+        >>> design(5, 1).to_record()["group_joints"]
+        5
+        """
         return {
             "lambda": self.lam,
             "loops": self.loops,
@@ -153,6 +324,29 @@ def design(
 ) -> DesignStep:
     """Run the Section 4 procedure: d (Eq. 27), j (Eq. 30), optionally M (Eq. 28) and Me, M (Eqs. 33-34).
 
+    Parameters
+    ----------
+    lam : int
+        Subspace number lambda, 2..6.
+    loops : int
+        Number of loops L.
+    dofs : sequence of int, optional
+        Joint DoF, for the mobility M of Eq. (28).
+    ee_joints : int, optional
+        Number of 1-DoF joints of the end-effector chain, for Me and the manipulator's M.
+
+    Returns
+    -------
+    DesignStep
+        The computed quantities (None where not asked for).
+
+    Raises
+    ------
+    DomainError
+        If lambda is not in 2..6, a count is negative, or Me exceeds 2 lambda (redundant motion).
+
+    Examples
+    --------
     >>> design(5, 1, ee_joints=3)
     DesignStep(lam=5, loops=1, d=1, group_joints=5, mobility=None, ee_joints=3, me=8, bonding_mobility=3)
     """

@@ -36,7 +36,17 @@ __all__ = [
 
 @dataclass(frozen=True)
 class BlockMark:
-    """How one block kind is written: ``open + joint (+ sep + joint)* + close``."""
+    """How one block kind is written: ``open + joint (+ sep + joint)* + close``.
+
+    Parameters
+    ----------
+    open, close : str
+        Text before the first and after the last joint.
+    joint : str
+        The mark of one revolute joint (``$``).
+    sep : str
+        Text between two joints.
+    """
 
     open: str
     joint: str
@@ -47,6 +57,23 @@ class BlockMark:
     def parse(cls, template: str) -> BlockMark:
         """Read a three-joint template such as ``[$$$]`` or ``$⊥$⊥$``.
 
+        Parameters
+        ----------
+        template : str
+            Three ``$`` with the same separator between them.
+
+        Returns
+        -------
+        BlockMark
+            The marks of the template.
+
+        Raises
+        ------
+        DomainError
+            If the template does not show three joints alike.
+
+        Examples
+        --------
         >>> BlockMark.parse("$\\u22a5$\\u22a5$")
         BlockMark(open='', joint='$', sep='⊥', close='')
         """
@@ -56,7 +83,27 @@ class BlockMark:
         return cls(parts[0], "$", parts[1], parts[3])
 
     def render(self, size: int, ee_pos: int | None, ee: str) -> str:
-        """Text of a block of ``size`` joints, the end-effector mark after joint ``ee_pos``."""
+        """Text of a block of ``size`` joints, the end-effector mark after joint ``ee_pos``.
+
+        Parameters
+        ----------
+        size : int
+            Number of joints.
+        ee_pos : int or None
+            0-based position, in the block, of the joint the end-effector mark follows.
+        ee : str
+            The end-effector mark.
+
+        Returns
+        -------
+        str
+            The block's notation.
+
+        Examples
+        --------
+        >>> BlockMark.parse("[$$$]").render(4, 1, "*")
+        '[$$*$$]'
+        """
         seps = [self.sep] * (size - 1)
         if ee_pos is not None:
             seps[ee_pos] += ee
@@ -68,7 +115,19 @@ _TYPO = {"ascii": {"alpha": "alpha", "pi": "pi"}, "unicode": {"alpha": "α", "pi
 
 @dataclass(frozen=True)
 class Style:
-    """Marks of the block kinds (from the catalog) and the typography of conditions."""
+    """Marks of the block kinds (from the catalog) and the typography of conditions.
+
+    Parameters
+    ----------
+    name : str
+        ``ascii`` or ``unicode``: the typography of the conditions.
+    marks : mapping of str to BlockMark
+        How each block kind is written.
+    ee : str
+        The end-effector mark.
+    join : str
+        Text between two blocks.
+    """
 
     name: str
     marks: Mapping[str, BlockMark] = field(hash=False)
@@ -77,18 +136,86 @@ class Style:
 
     @classmethod
     def from_templates(cls, name: str, templates: Mapping[str, str], ee: str, join: str) -> Style:
-        """Build a style from catalog templates (``kind -> "[$$$]"``)."""
+        """Build a style from catalog templates (``kind -> "[$$$]"``).
+
+        Parameters
+        ----------
+        name : str
+            ``ascii`` or ``unicode``.
+        templates : mapping of str to str
+            A three-joint template per block kind (see :meth:`BlockMark.parse`).
+        ee : str
+            The end-effector mark.
+        join : str
+            Text between two blocks.
+
+        Returns
+        -------
+        Style
+            The style.
+
+        Raises
+        ------
+        DomainError
+            For an unknown style name or a malformed template.
+
+        Examples
+        --------
+        >>> Style.from_templates("ascii", {"P": "[$$$]"}, ee="*", join="-").marks["P"].close
+        ']'
+        """
         if name not in _TYPO:
             raise DomainError(f"unknown notation style {name!r} (known: {', '.join(_TYPO)})")
         return cls(name, {k: BlockMark.parse(t) for k, t in templates.items()}, ee, join)
 
     def sym(self, key: str) -> str:
-        """A typographic symbol of this style (``alpha``, ``pi``, ...)."""
+        """A typographic symbol of this style (``alpha``, ``pi``, ...).
+
+        Parameters
+        ----------
+        key : str
+            ``alpha`` or ``pi``.
+
+        Returns
+        -------
+        str
+            The symbol as this style writes it.
+
+        Examples
+        --------
+        >>> Style("unicode", {}, "*", "-").sym("alpha")
+        'α'
+        """
         return _TYPO[self.name][key]
 
 
 def loop_notation(loop: Loop, style: Style) -> str:
-    """Structural-bonding notation, blocks in loop order, the end-effector link marked."""
+    """Structural-bonding notation, blocks in loop order, the end-effector link marked.
+
+    Parameters
+    ----------
+    loop : Loop
+        The loop.
+    style : Style
+        Block marks and typography.
+
+    Returns
+    -------
+    str
+        The notation of Table 1's marks, as in Tables 7-8.
+
+    Raises
+    ------
+    DomainError
+        For a block kind the style has no mark for.
+
+    Examples
+    --------
+    >>> from overcon_cli.model.loop import Loop
+    >>> st = Style.from_templates("ascii", {"P": "[$$$]", "S": "($$$)"}, ee="*", join="-")
+    >>> loop_notation(Loop.of(("S", 3), ("P", 4)), st)
+    '($$$)-[$$$$]'
+    """
     parts = []
     for b in loop.blocks:
         if b.kind not in style.marks:
@@ -115,6 +242,20 @@ _UNI = [
 def styled(condition: str, style: Style) -> str:
     """A condition written in ASCII (``alpha34``, ``S(alpha12)``) in the style's typography.
 
+    Parameters
+    ----------
+    condition : str
+        The condition in ASCII.
+    style : Style
+        The target typography (``ascii`` returns ``condition`` unchanged).
+
+    Returns
+    -------
+    str
+        The condition in the style's typography.
+
+    Examples
+    --------
     >>> st = Style("unicode", {}, "•", "-")
     >>> styled("a12/S(alpha12) = a23/S(alpha23)", st), styled("d3*cos(alpha34) + d1 = 0", st)
     ('a12/Sα12 = a23/Sα23', 'd3·Cα34 + d1 = 0')
@@ -145,6 +286,19 @@ def _term(sym: str, idx: str) -> str:
 def parse_conditions(conditions: Iterable[str]) -> set[frozenset[str]]:
     """Normalise equality chains such as ``alpha17 = alpha34`` for comparison.
 
+    Parameters
+    ----------
+    conditions : iterable of str
+        Conditions in ASCII or Unicode typography.
+
+    Returns
+    -------
+    set of frozenset of str
+        One set of terms per condition: ``a(i,j)`` and ``alpha(i,j)`` with sorted joints, ``dk``, or
+        the side's text without spaces.
+
+    Examples
+    --------
     >>> parse_conditions(["α17 = α34"]) == parse_conditions(["alpha34 = alpha71"])
     True
     """
@@ -160,7 +314,26 @@ def parse_conditions(conditions: Iterable[str]) -> set[frozenset[str]]:
 
 
 def relabel_conditions(conds: set[frozenset[str]], mapping: Mapping[int, int]) -> set[frozenset[str]]:
-    """Apply a joint renumbering to normalised conditions."""
+    """Apply a joint renumbering to normalised conditions.
+
+    Parameters
+    ----------
+    conds : set of frozenset of str
+        Conditions from :func:`parse_conditions`.
+    mapping : mapping of int to int
+        New number of each joint.
+
+    Returns
+    -------
+    set of frozenset of str
+        The renumbered conditions.
+
+    Examples
+    --------
+    >>> c = relabel_conditions(parse_conditions(["alpha12 = alpha23 = 0"]), {1: 2, 2: 3, 3: 1})
+    >>> sorted(next(iter(c)))
+    ['0', 'alpha(1,3)', 'alpha(2,3)']
+    """
 
     def sub(t: str) -> str:
         m = re.fullmatch(r"(alpha|a)\((\d+),(\d+)\)", t)
@@ -174,7 +347,23 @@ def relabel_conditions(conds: set[frozenset[str]], mapping: Mapping[int, int]) -
 
 
 def loop_relabelings(n: int) -> list[dict[int, int]]:
-    """The 2n renumberings of a loop's joints (rotations and reflections)."""
+    """The 2n renumberings of a loop's joints (rotations and reflections).
+
+    Parameters
+    ----------
+    n : int
+        Number of joints.
+
+    Returns
+    -------
+    list of dict
+        ``{joint: new joint}`` maps, a rotation and its reflection for each shift.
+
+    Examples
+    --------
+    >>> len(loop_relabelings(7)), loop_relabelings(3)[1]
+    (14, {1: 1, 2: 3, 3: 2})
+    """
     maps = []
     for r in range(n):
         maps.append({j: (j - 1 + r) % n + 1 for j in range(1, n + 1)})

@@ -26,12 +26,39 @@ from overcon_cli.kinematics.rrrs.params import (
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
+__all__ = [
+    "Arc",
+    "Bounded",
+    "ClosureSet",
+    "Num",
+    "Structure",
+    "Terms",
+    "TrigPoly",
+    "coefficients",
+    "overconstraint",
+    "structure",
+]
+
 # ------------------------------------------------------------------------------ error-bounded scalars
 
 
 @dataclass(frozen=True)
 class Bounded:
-    """A float ``v`` with a first-order absolute error bound ``e`` (running error analysis)."""
+    """A float ``v`` with a first-order absolute error bound ``e`` (running error analysis).
+
+    Parameters
+    ----------
+    v : float
+        The computed value.
+    e : float
+        Bound on its absolute error; ``+``, ``-``, ``*`` and ``**`` (by an int) carry it along.
+
+    Examples
+    --------
+    >>> b = Bounded(1.0, 0.0) * 3 + 2
+    >>> b.v, b.e > 0.0
+    (5.0, True)
+    """
 
     v: float
     e: float
@@ -68,7 +95,23 @@ class Bounded:
         return out
 
     def zero(self, factor: float = IDENTITY_FACTOR) -> bool:
-        """True when the value cannot be told from 0 within ``factor`` times its error bound."""
+        """True when the value cannot be told from 0 within ``factor`` times its error bound.
+
+        Parameters
+        ----------
+        factor : float
+            Multiple of the error bound that still counts as zero.
+
+        Returns
+        -------
+        bool
+            ``|v| <= factor * e``.
+
+        Examples
+        --------
+        >>> Bounded(1e-17, 1e-18).zero(), Bounded(1.0, 0.0).zero()
+        (True, False)
+        """
         return abs(self.v) <= factor * self.e
 
 
@@ -92,7 +135,19 @@ def _sin_cos(a: float) -> tuple[Bounded, Bounded]:
 
 @dataclass(frozen=True)
 class Terms:
-    """Inputs and intermediate quantities of Eqs. (21)-(25) with error bounds."""
+    """Inputs and intermediate quantities of Eqs. (21)-(25) with error bounds.
+
+    Parameters
+    ----------
+    a24, a35, a46, a57, a68 : Bounded
+        Link lengths and offsets.
+    h, R : Bounded
+        ``zc - a13`` and the distance of the S centre from hinge 1.
+    S24, C24, S46, C46 : Bounded
+        Sines and cosines of the twists.
+    r3, r4 : Bounded
+        The ``r3`` and ``r4`` of Eqs. (21)-(22).
+    """
 
     a24: Bounded
     a35: Bounded
@@ -110,7 +165,23 @@ class Terms:
 
     @classmethod
     def of(cls, p: RRRSParams) -> Terms:
-        """Build the bounded terms of ``p``."""
+        """Build the bounded terms of ``p``.
+
+        Parameters
+        ----------
+        p : RRRSParams
+            The linkage; every input is taken as uncertain by half an ulp.
+
+        Returns
+        -------
+        Terms
+            The terms with their error bounds.
+
+        Examples
+        --------
+        >>> Terms.of(RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)).h.v
+        0.5
+        """
         a24, a35, a46, a57, a68 = (_datum(v) for v in (p.a24, p.a35, p.a46, p.a57, p.a68))
         h = Bounded(p.h, U * (abs(p.zc) + abs(p.a13) + abs(p.h)))
         R = Bounded(p.R, 2.0 * U * p.R)
@@ -126,7 +197,19 @@ class Terms:
 
 @dataclass(frozen=True)
 class TrigPoly:
-    """``c0 + c1 cos psi + s1 sin psi + c2 cos 2psi + s2 sin 2psi`` with error bounds."""
+    """``c0 + c1 cos psi + s1 sin psi + c2 cos 2psi + s2 sin 2psi`` with error bounds.
+
+    Parameters
+    ----------
+    c0, c1, s1, c2, s2 : Bounded
+        The coefficients (``c2``, ``s2`` zero by default: degree 1).
+
+    Examples
+    --------
+    >>> f = TrigPoly(Bounded(0.0, 0.0), Bounded(1.0, 0.0), Bounded(0.0, 0.0))   # cos psi
+    >>> float(f(0.0)), f.roots().round(6).tolist()
+    (1.0, [-1.570796, 1.570796])
+    """
 
     c0: Bounded
     c1: Bounded
@@ -140,10 +223,33 @@ class TrigPoly:
         return (self.c0, self.c1, self.s1, self.c2, self.s2)
 
     def identically_zero(self, factor: float = IDENTITY_FACTOR) -> bool:
-        """True when every coefficient vanishes within ``factor`` times its error bound."""
+        """True when every coefficient vanishes within ``factor`` times its error bound.
+
+        Parameters
+        ----------
+        factor : float
+            Multiple of the error bound that still counts as zero.
+
+        Returns
+        -------
+        bool
+            Whether the polynomial is zero for every psi, within the rounding.
+        """
         return all(c.zero(factor) for c in self.coefs)
 
     def __call__(self, psi: FloatArray | float) -> FloatArray:
+        """Value of the polynomial (central values of the coefficients).
+
+        Parameters
+        ----------
+        psi : ndarray or float
+            Angles, radians.
+
+        Returns
+        -------
+        ndarray
+            The values, same shape as ``psi``.
+        """
         x = np.asarray(psi, dtype=float)
         return np.asarray(
             self.c0.v
@@ -154,7 +260,18 @@ class TrigPoly:
         )
 
     def derivative(self, psi: FloatArray | float) -> FloatArray:
-        """d/dpsi of the polynomial."""
+        """d/dpsi of the polynomial.
+
+        Parameters
+        ----------
+        psi : ndarray or float
+            Angles, radians.
+
+        Returns
+        -------
+        ndarray
+            The derivative, same shape as ``psi``.
+        """
         x = np.asarray(psi, dtype=float)
         return np.asarray(
             -self.c1.v * np.sin(x)
@@ -164,7 +281,24 @@ class TrigPoly:
         )
 
     def snapped(self, factor: float = IDENTITY_FACTOR) -> TrigPoly:
-        """The polynomial with every coefficient that cannot be told from 0 set to 0."""
+        """The polynomial with every coefficient that cannot be told from 0 set to 0.
+
+        Parameters
+        ----------
+        factor : float
+            Multiple of the error bound that still counts as zero.
+
+        Returns
+        -------
+        TrigPoly
+            The snapped polynomial; a zeroed coefficient keeps its error bound.
+
+        Examples
+        --------
+        >>> f = TrigPoly(Bounded(1e-20, 1e-20), Bounded(1.0, 0.0), Bounded(0.0, 0.0))
+        >>> f.snapped().c0
+        Bounded(v=0.0, e=1e-20)
+        """
         c = [Bounded(0.0, x.e) if x.zero(factor) else x for x in self.coefs]
         return TrigPoly(c[0], c[1], c[2], c[3], c[4])
 
@@ -179,6 +313,11 @@ class TrigPoly:
         Coefficients below their error bound are set to zero first; besides the roots proper, the
         extrema where the value is within ``IDENTITY_FACTOR`` times its bound count (a double root
         of an exact tangency may come out of the rounding as two close roots or none).
+
+        Returns
+        -------
+        ndarray
+            The candidates, sorted (a double root may appear twice).
         """
         f = self.snapped()
         band = IDENTITY_FACTOR * self.error
@@ -286,12 +425,15 @@ def coefficients(p: RRRSParams) -> dict[str, float]:
     Parameters
     ----------
     p : RRRSParams
+        The linkage.
 
     Returns
     -------
     dict
         ``{"A": ..., "B": ..., "C": ..., "D": ..., "E": ...}``.
 
+    Examples
+    --------
     >>> p = RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)
     >>> all(abs(v) < 1e-12 for v in coefficients(p).values())
     True
@@ -300,7 +442,26 @@ def coefficients(p: RRRSParams) -> dict[str, float]:
 
 
 def overconstraint(p: RRRSParams, alpha13: FloatArray | float) -> FloatArray:
-    """Left side of Eq. (24) at the inputs ``alpha13`` (radians), from :func:`coefficients`."""
+    """Left side of Eq. (24) at the inputs ``alpha13`` (radians), from :func:`coefficients`.
+
+    Parameters
+    ----------
+    p : RRRSParams
+        The linkage.
+    alpha13 : ndarray or float
+        Input angles, radians.
+
+    Returns
+    -------
+    ndarray
+        ``A alpha^2 + B alpha + C beta + D alpha beta + E``, same shape as ``alpha13``.
+
+    Examples
+    --------
+    >>> p = RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)   # Bennett's spherical hybrid
+    >>> float(np.max(np.abs(overconstraint(p, np.linspace(-3.0, 3.0, 7)))))
+    0.0
+    """
     k = coefficients(p)
     th = np.asarray(alpha13, dtype=float)
     al = p.xc * np.sin(th) - p.yc * np.cos(th)
@@ -318,6 +479,21 @@ class Structure:
     ``case`` is one of ``generic`` (one branch, F = 0), ``a46=0`` (P = 0, two branches of C57 where
     ``|Q| <= a68 |S46|``), ``S46=0`` (Q = 0, two branches of S57 where ``|P| <= 2 a46 a68``),
     ``a68=0`` and ``coaxial-23`` (P = Q = 0, alpha57 free).
+
+    Parameters
+    ----------
+    case : str
+        The closed form, as above.
+    terms : Terms
+        The bounded terms of the linkage.
+    conditions : tuple of TrigPoly
+        Polynomials in ``psi = alpha13 - phi`` that must vanish for closure.
+    inequality : (TrigPoly, Bounded) or None
+        For two branches, ``(X, xmax)``: closure needs ``|X| <= |xmax|``.
+    phi : float
+        Azimuth of the S centre (0 when ``R = 0``), radians.
+    flags : tuple of str
+        Degenerate placements found: ``coaxial-12``, ``R=0``.
     """
 
     case: str
@@ -339,7 +515,24 @@ class Structure:
 
 
 def structure(p: RRRSParams) -> Structure:
-    """Case analysis of ``p`` (see :class:`Structure`)."""
+    """Case analysis of ``p`` (see :class:`Structure`).
+
+    Parameters
+    ----------
+    p : RRRSParams
+        The linkage.
+
+    Returns
+    -------
+    Structure
+        The case, its closure polynomials (F of Eq. 24, or P, Q of Eqs. 21-22) and inequality.
+
+    Examples
+    --------
+    >>> st = structure(RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5))
+    >>> st.case, st.n_branches, st.identity
+    ('a46=0', 2, True)
+    """
     t = Terms.of(p)
     tiny = 4.0 * U * p.scale
     zero46, zero68 = abs(p.a46) <= tiny, abs(p.a68) <= tiny
@@ -370,7 +563,15 @@ def structure(p: RRRSParams) -> Structure:
 
 @dataclass(frozen=True)
 class Arc:
-    """An interval of alpha13: ``start`` in (-pi, pi], ``length`` in (0, 2 pi] (2 pi: full turn)."""
+    """An interval of alpha13: ``start`` in (-pi, pi], ``length`` in (0, 2 pi] (2 pi: full turn).
+
+    Parameters
+    ----------
+    start : float
+        First angle, radians.
+    length : float
+        Length, radians (0 for an isolated point).
+    """
 
     start: float
     length: float
@@ -381,17 +582,62 @@ class Arc:
         return self.length >= TWO_PI
 
     def contains(self, theta: FloatArray, slack: float = 1e-12) -> BoolArray:
-        """Membership of the angles ``theta``."""
+        """Membership of the angles ``theta``.
+
+        Parameters
+        ----------
+        theta : ndarray
+            Angles, radians.
+        slack : float
+            Tolerance at the end of the interval, radians.
+
+        Returns
+        -------
+        ndarray of bool
+            Same shape as ``theta``.
+
+        Examples
+        --------
+        >>> Arc(0.0, math.pi / 2).contains(np.array([0.1, 2.0])).tolist()
+        [True, False]
+        """
         if self.full:
             return np.ones(np.shape(theta), dtype=bool)
         return np.asarray(np.mod(theta - self.start, TWO_PI) <= self.length + slack)
 
     def interior(self, n: int = CERT_POINTS) -> FloatArray:
-        """``n`` points strictly inside (midpoints of ``n`` equal cells)."""
+        """``n`` points strictly inside (midpoints of ``n`` equal cells).
+
+        Parameters
+        ----------
+        n : int
+            Number of points.
+
+        Returns
+        -------
+        ndarray
+            The points, radians, wrapped into (-pi, pi].
+
+        Examples
+        --------
+        >>> Arc(0.0, math.pi / 2).interior(2).round(6).tolist()
+        [0.392699, 1.178097]
+        """
         return _wrap(self.start + self.length * (np.arange(n) + 0.5) / n)
 
     def degrees(self) -> list[tuple[float, float]]:
-        """As intervals of degrees within [-180, 180], split at 180."""
+        """As intervals of degrees within [-180, 180], split at 180.
+
+        Returns
+        -------
+        list of (float, float)
+            One interval, or two when the arc crosses 180 degrees.
+
+        Examples
+        --------
+        >>> Arc(0.0, math.pi / 2).degrees()
+        [(0.0, 90.0)]
+        """
         if self.full:
             return [(-180.0, 180.0)]
         lo = math.degrees(self.start)
@@ -408,6 +654,15 @@ class ClosureSet:
     ``folds`` are ends of arcs (the square root of Eq. 21/22 vanishes and the motion turns back on
     the other branch); ``tangencies`` are interior points where it vanishes to second order and
     the analytic continuation of a branch passes to the other label.
+
+    Parameters
+    ----------
+    arcs : tuple of Arc
+        The closure set.
+    folds : tuple of float
+        Ends of arcs where the branches meet, radians.
+    tangencies : tuple of float
+        Interior points where the branches touch, radians.
     """
 
     arcs: tuple[Arc, ...]

@@ -23,6 +23,8 @@ from overcon_cli.kinematics.rrrs.params import (
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
+__all__ = ["branch_angles", "closure_residual", "solve_points", "unit_vectors"]
+
 # ------------------------------------------------------------------------------ kinematics
 
 
@@ -152,6 +154,7 @@ def unit_vectors(p: RRRSParams, alpha13: FloatArray, alpha35: FloatArray, alpha5
     Parameters
     ----------
     p : RRRSParams
+        The linkage (only its twists are used).
     alpha13, alpha35, alpha57 : ndarray
         Hinge angles, radians (same shape).
 
@@ -159,6 +162,13 @@ def unit_vectors(p: RRRSParams, alpha13: FloatArray, alpha35: FloatArray, alpha5
     -------
     list of Vec
         ``[e3, e4, e5, e6, e7]``, each a tuple of three arrays.
+
+    Examples
+    --------
+    >>> p = RRRSParams(0, 1, 0, 0, 0, 0, math.pi / 2, 0, 1, 0, 0)
+    >>> e3, e4, *_ = unit_vectors(p, np.zeros(1), np.zeros(1), np.zeros(1))
+    >>> [round(float(c[0]), 12) for c in e3], [round(float(c[0]), 12) for c in e4]
+    ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0])
     """
     th = np.asarray(alpha13, dtype=float)
     a35, a57 = np.asarray(alpha35, dtype=float), np.asarray(alpha57, dtype=float)
@@ -180,6 +190,20 @@ def closure_residual(
 ) -> FloatArray:
     """``|a24 e3 + a35 e4 + a46 e5 + a57 e6 + a68 e7 - (xc, yc, zc - a13)| / scale`` (Eq. 8).
 
+    Parameters
+    ----------
+    p : RRRSParams
+        The linkage.
+    alpha13, alpha35, alpha57 : ndarray
+        Hinge angles, radians (same shape).
+
+    Returns
+    -------
+    ndarray
+        The closure residual relative to ``p.scale``, same shape as the angles.
+
+    Examples
+    --------
     >>> p = RRRSParams(0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0)
     >>> float(closure_residual(p, np.zeros(1), np.zeros(1), np.zeros(1))[0])
     0.0
@@ -208,6 +232,18 @@ def branch_angles(
         0 for the +root, 1 for the -root of the square root (where there are two), per sample.
     st : Structure, optional
         :func:`structure` of ``p`` (computed when omitted).
+
+    Returns
+    -------
+    alpha35, alpha57 : ndarray
+        Hinge angles, radians, wrapped into (-pi, pi], same shape as ``alpha13``.
+
+    Examples
+    --------
+    >>> p = RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)   # Bennett's spherical hybrid
+    >>> a35, a57 = branch_angles(p, np.array([0.3]))
+    >>> float(closure_residual(p, np.array([0.3]), a35, a57)[0]) < 1e-12
+    True
     """
     a35, a57, _ = solve_points(p, alpha13, branch, st)
     return a35, a57
@@ -221,6 +257,29 @@ def solve_points(
     The closed form is kept where its residual of Eq. (8) (forward kinematics, Eq. 10) is at the
     rounding floor; elsewhere :data:`GN_STEPS` Gauss-Newton steps refine it (kept if better).
     The residual is relative to ``p.scale``.
+
+    Parameters
+    ----------
+    p : RRRSParams
+        The linkage.
+    alpha13 : ndarray
+        Input angles, radians (in order along alpha13 where two roots may be ambiguous).
+    branch : int or ndarray of int
+        0 for the +root, 1 for the -root of the square root (where there are two), per sample.
+    st : Structure, optional
+        :func:`structure` of ``p`` (computed when omitted).
+
+    Returns
+    -------
+    alpha35, alpha57, residual : ndarray
+        Hinge angles (radians) and the residual of Eq. (8), same shape as ``alpha13``.
+
+    Examples
+    --------
+    >>> p = RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)
+    >>> *_, res = solve_points(p, np.array([0.3, 1.0]), 1)
+    >>> bool(res.max() < 1e-12)
+    True
     """
     st = st or structure(p)
     g = _geo(p)

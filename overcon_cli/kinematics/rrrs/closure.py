@@ -131,6 +131,8 @@ from overcon_cli.kinematics.rrrs.params import (
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
+__all__ = ["HINGE", "Branch", "Closure", "closure_set", "sample_grid", "solve"]
+
 # ------------------------------------------------------------------------------ results
 
 
@@ -163,6 +165,8 @@ class Branch:
         Largest residual on the motion (over all samples when there is no motion).
     min_residual : float
         Smallest residual over the samples.
+    full_rotation : bool
+        Closes at every alpha13.
     """
 
     label: str
@@ -186,6 +190,10 @@ class Closure:
 
     Attributes
     ----------
+    params : RRRSParams
+        The linkage solved.
+    alpha13 : ndarray
+        The sample inputs, radians (:func:`sample_grid`).
     verdict : str
         ``mobile``, ``idle``, ``rigid`` or ``unassemblable``.
     reason : str
@@ -207,6 +215,8 @@ class Closure:
         Closed form used (see :class:`Structure`).
     identity : bool
         Whether the overconstraint vanishes identically (within its error bound).
+    notes : tuple of str
+        Remarks on the certification (samples of the algebraic closure set that did not close).
     """
 
     params: RRRSParams
@@ -253,7 +263,14 @@ class Closure:
         return min(b.min_residual for b in self.branches)
 
     def to_dict(self) -> dict[str, object]:
-        """JSON-ready summary (no per-sample arrays)."""
+        """JSON-ready summary (no per-sample arrays).
+
+        Returns
+        -------
+        dict
+            The verdict, reason, case, tolerances, motion, assemblies, branch points, per-branch
+            summaries and notes, in plain lists and numbers.
+        """
         return {
             "name": self.params.name,
             "verdict": self.verdict,
@@ -289,7 +306,23 @@ class Closure:
 
 
 def sample_grid(samples: int) -> FloatArray:
-    """``samples`` equally spaced alpha13 in (-pi, pi], radians (the last one is pi)."""
+    """``samples`` equally spaced alpha13 in (-pi, pi], radians (the last one is pi).
+
+    Parameters
+    ----------
+    samples : int
+        Number of points.
+
+    Returns
+    -------
+    ndarray
+        The inputs, increasing.
+
+    Examples
+    --------
+    >>> np.degrees(sample_grid(4)).tolist()
+    [-90.0, 0.0, 90.0, 180.0]
+    """
     return np.asarray(math.pi * (2.0 * (np.arange(samples) + 1.0) / samples - 1.0))
 
 
@@ -298,7 +331,26 @@ def _tolerance(p: RRRSParams, tol: float) -> float:
 
 
 def closure_set(st: Structure) -> ClosureSet:
-    """The algebraic closure set of alpha13 (empty unless the overconstraint is an identity)."""
+    """The algebraic closure set of alpha13 (empty unless the overconstraint is an identity).
+
+    Parameters
+    ----------
+    st : Structure
+        :func:`~overcon_cli.kinematics.rrrs.algebra.structure` of the linkage.
+
+    Returns
+    -------
+    ClosureSet
+        The whole circle for one branch; for two, the arcs where the square root of Eq. (21) or
+        (22) is real, with their folds and tangencies.
+
+    Examples
+    --------
+    >>> from overcon_cli.kinematics.rrrs.algebra import structure
+    >>> cs = closure_set(structure(RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)))
+    >>> len(cs.arcs), len(cs.folds)
+    (2, 4)
+    """
     if not st.identity:
         return ClosureSet(())
     if st.inequality is None:
@@ -718,6 +770,7 @@ def solve(p: RRRSParams, samples: int = 3600, tol: float = DEFAULT_TOL) -> Closu
     Returns
     -------
     Closure
+        The verdict with its reason, the branches over the samples and the isolated assemblies.
 
     Raises
     ------

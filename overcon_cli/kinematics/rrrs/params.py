@@ -14,6 +14,33 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
+__all__ = [
+    "AMBIGUOUS",
+    "ANGLE_KEYS",
+    "CERT_POINTS",
+    "DEFAULT_TOL",
+    "GN_STEPS",
+    "IDENTITY_FACTOR",
+    "JIGGLE",
+    "JIGGLES",
+    "LENGTH_KEYS",
+    "LOCK_FACTOR",
+    "LOCK_FLOOR",
+    "MERGE_FACTOR",
+    "NUMERIC_KEYS",
+    "POINT_KEYS",
+    "RESIDUAL_FACTOR",
+    "SUSPECT",
+    "SYMBOLS",
+    "TWO_PI",
+    "VERDICTS",
+    "BoolArray",
+    "FloatArray",
+    "RRRSParams",
+    "U",
+    "Vec",
+]
+
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 Vec = tuple[FloatArray, FloatArray, FloatArray]
@@ -116,20 +143,96 @@ class RRRSParams:
         return float(sum(abs(getattr(self, k)) for k in LENGTH_KEYS + POINT_KEYS))
 
     def scaled(self, k: float) -> RRRSParams:
-        """The same linkage with every length and centre coordinate multiplied by ``k``."""
+        """The same linkage with every length and centre coordinate multiplied by ``k``.
+
+        Parameters
+        ----------
+        k : float
+            Scale factor.
+
+        Returns
+        -------
+        RRRSParams
+            The scaled copy (twists and name unchanged).
+
+        Raises
+        ------
+        ValueError
+            If a scaled value is not finite.
+
+        Examples
+        --------
+        >>> RRRSParams(0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0).scaled(2.0).a24
+        2.0
+        """
         return replace(self, **{key: getattr(self, key) * k for key in LENGTH_KEYS + POINT_KEYS})
 
     def shifted(self, s: float) -> RRRSParams:
-        """The same linkage with the frame origin moved by ``-s`` along hinge 1 (a13, zc + s)."""
+        """The same linkage with the frame origin moved by ``-s`` along hinge 1 (a13, zc + s).
+
+        Parameters
+        ----------
+        s : float
+            Shift added to ``a13`` and ``zc``.
+
+        Returns
+        -------
+        RRRSParams
+            The shifted copy (``h`` unchanged).
+
+        Raises
+        ------
+        ValueError
+            If a shifted value is not finite.
+
+        Examples
+        --------
+        >>> q = RRRSParams(0.3, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0.8).shifted(1.0)
+        >>> q.a13, q.zc
+        (1.3, 1.8)
+        """
         return replace(self, a13=self.a13 + s, zc=self.zc + s)
 
     def turned(self, angle: float) -> RRRSParams:
-        """The same linkage with the S centre turned by ``angle`` (rad) about hinge 1."""
+        """The same linkage with the S centre turned by ``angle`` (rad) about hinge 1.
+
+        Parameters
+        ----------
+        angle : float
+            Turn about hinge 1, radians.
+
+        Returns
+        -------
+        RRRSParams
+            The copy with ``(xc, yc)`` turned (``R`` unchanged).
+
+        Raises
+        ------
+        ValueError
+            If ``angle`` is not finite.
+
+        Examples
+        --------
+        >>> q = RRRSParams(0, 1, 0, 0, 0, 0, 0, 0, 1.0, 0.5, 0).turned(math.pi / 2)
+        >>> round(q.xc, 12), round(q.yc, 12)
+        (-0.5, 1.0)
+        """
         c, s = math.cos(angle), math.sin(angle)
         return replace(self, xc=c * self.xc - s * self.yc, yc=s * self.xc + c * self.yc)
 
     def symbols(self) -> dict[str, float]:
-        """Values of the names used by family conditions (a13..a68, zc, h, R, S24 C24 S46 C46)."""
+        """Values of the names used by family conditions (a13..a68, zc, h, R, S24 C24 S46 C46).
+
+        Returns
+        -------
+        dict of str to float
+            One value per name of :data:`SYMBOLS`.
+
+        Examples
+        --------
+        >>> RRRSParams(0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0.5).symbols()["h"]
+        0.5
+        """
         out = {k: float(getattr(self, k)) for k in LENGTH_KEYS}
         out.update(
             zc=self.zc,
@@ -143,7 +246,23 @@ class RRRSParams:
         return out
 
     def to_mapping(self, angles: str = "deg") -> dict[str, float | str]:
-        """Plain mapping (for YAML/JSON); twists in degrees unless ``angles == "rad"``."""
+        """Plain mapping (for YAML/JSON); twists in degrees unless ``angles == "rad"``.
+
+        Parameters
+        ----------
+        angles : str
+            ``deg`` or ``rad``: the unit of the twists, recorded under ``angles``.
+
+        Returns
+        -------
+        dict
+            ``name`` (when set), the numeric keys and ``angles``.
+
+        Examples
+        --------
+        >>> RRRSParams(0, 1, 0, 0, 0, 0, math.pi / 2, 0, 1, 0, 0).to_mapping()["alpha24"]
+        90.0
+        """
         conv: Callable[[float], float] = math.degrees if angles == "deg" else float
         out: dict[str, float | str] = {"name": self.name} if self.name else {}
         out.update({k: float(getattr(self, k)) for k in LENGTH_KEYS})

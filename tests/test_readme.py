@@ -1,0 +1,74 @@
+"""The README's claims, re-checked: Quick start, the example files, the certified counts."""
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+from overcon_cli.cli import cli
+
+ROOT = Path(__file__).resolve().parents[1]
+README = (ROOT / "README.md").read_text(encoding="utf-8")
+
+
+def _block(after: str, lang: str) -> str:
+    start = README.index(after)
+    m = re.compile(rf"```{lang}\n(.*?)```", re.S).search(README, start)
+    assert m is not None
+    return m.group(1)
+
+
+def test_quick_start_is_two_commands_install_and_run_then_test():
+    lines = _block("## Quick start", "bash").strip().splitlines()
+    assert len(lines) == 2
+    assert "pip install . " in lines[0] and lines[0].endswith("overcon enumerate --mobility 3")
+    assert "pip install '.[test]'" in lines[1] and lines[1].endswith("&& pytest")
+    ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
+    assert "pip install '.[test]'" in ci and re.search(r"^pytest$", ci, re.M)
+
+
+def test_the_readme_example_is_examples_mobile_yaml():
+    shown = yaml.safe_load(_block("## Checking an RRRS linkage", "yaml"))
+    assert shown == yaml.safe_load((ROOT / "examples" / "mobile.yaml").read_text(encoding="utf-8"))
+
+
+def test_the_example_files_get_the_verdicts_the_readme_prints(runner):
+    files = [str(ROOT / "examples" / n) for n in ("mobile.yaml", "rigid.yaml")]
+    res = runner.invoke(cli, ["check-rrrs", *files, "--format", "json"])
+    assert res.exit_code == 1  # the rigid one is not mobile
+    got = {Path(r["file"]).name: r for r in json.loads(res.stdout)}
+    assert got["mobile.yaml"]["verdict"] == "mobile" and got["mobile.yaml"]["full_rotation"]
+    assert got["mobile.yaml"]["families"] == ["new-asymmetric"]
+    assert got["rigid.yaml"]["verdict"] == "rigid"
+    shown = [f"{a:.3f}" for a in got["rigid.yaml"]["assembly_deg"]]
+    for line in ("examples/mobile.yaml  eq26-member   mobile", "examples/rigid.yaml   eq26-rounded  rigid"):
+        assert line in README
+    assert all(a[:-1] in README for a in shown)
+
+
+def _table_row(label: str) -> list[str]:
+    row = next(x for x in README.splitlines() if x.startswith(f"| {label} |"))
+    return [c.strip() for c in row.strip("|").split("|")[1:]]
+
+
+@pytest.mark.parametrize(
+    ("label", "cls", "key"),
+    [
+        ("angular (Table 7)", "angular", "bondings"),
+        ("linear-angular (Table 8, not in the copy)", "linear-angular", "bondings"),
+        ("end effector gets M DoF for some ground link (angular)", "angular", "ee_full"),
+    ],
+)
+def test_the_certified_counts_are_the_computed_ones(runner, label, cls, key):
+    d = json.loads(runner.invoke(cli, ["enumerate", "--conditions", cls, "--format", "json"]).stdout)
+    cells = [int(c) for c in _table_row(label)]
+    computed = [d["ee_full"][str(m)][key] for m in (2, 3, 4, 5)]
+    assert cells == [*computed, sum(computed)]
+
+
+def test_the_published_row_is_the_catalogs_reference(cat):
+    cells = [int(c) for c in _table_row("published in Table 7")]
+    ref = {e.mobility: e.count for e in cat.published_counts if e.table == 7}
+    assert cells[:4] == [ref[m] for m in (2, 3, 4, 5)] and cells[4] == sum(cells[:4])
