@@ -39,6 +39,8 @@ Frame = tuple[ArrayLike, ArrayLike]
 EE_COLOUR = "#dd6b20"
 GROUND_COLOUR = "#2d3748"
 LINK_COLOUR = "#4a78b5"
+LEG_COLOURS = ("#2b6cb0", "#2f855a")
+MOTOR_COLOUR = "#c53030"
 AXIS_COLOUR = "#718096"
 BALL_COLOUR = "#805ad5"
 SUFFIXES = (".gif", ".html", ".mp4")
@@ -117,6 +119,7 @@ class _Scene:
         ball: set[int],
         labels: bool,
         given: list[FArray] | None = None,
+        motors: Sequence[int] = (),
     ) -> None:
         self.sites, self.dirs, self.size = sites, dirs, size
         self.given = given
@@ -124,13 +127,15 @@ class _Scene:
         self.n = n
         self.half = 0.16 * size
         self.links: list[Any] = []
+        leg_of = _leg_links(n, ee_link, ground_link)
         for link in range(1, n + 1):
             if link == ee_link:
                 kw: dict[str, Any] = {"color": EE_COLOUR, "lw": 5.0, "zorder": 5}
             elif link == ground_link:
                 kw = {"color": GROUND_COLOUR, "lw": 7.0, "zorder": 4}
             else:
-                kw = {"color": LINK_COLOUR, "lw": 2.6, "zorder": 3}
+                colour = LEG_COLOURS[leg_of[link]] if link in leg_of else LINK_COLOUR
+                kw = {"color": colour, "lw": 2.6, "zorder": 3}
             (ln,) = ax.plot([], [], [], solid_capstyle="round", **kw)
             self.links.append(ln)
         self.axes: list[Any] = []
@@ -141,6 +146,8 @@ class _Scene:
                 (ln,) = ax.plot([], [], [], color=AXIS_COLOUR, lw=1.6, ls="-", zorder=2)
             self.axes.append(ln)
         self.pins: Any = ax.plot([], [], [], "o", ms=5, color="k", zorder=7)[0]
+        self.motors = [j - 1 for j in motors if j not in ball]
+        self.motor_pins: Any = ax.plot([], [], [], "o", ms=8, color=MOTOR_COLOUR, mec="k", zorder=8)[0]
         ax3: Any = ax
         self.texts: list[Any] = [
             ax3.text(0, 0, 0, str(j + 1), fontsize=9, color="#1a202c") if labels else None for j in range(n)
@@ -172,9 +179,11 @@ class _Scene:
                 q = tip + 0.15 * (tip - s[j]) + 0.03 * self.size
                 t.set_position((q[0], q[1]))
                 t.set_3d_properties(q[2], None)
-        hinge = [j for j in range(n) if j + 1 not in self.ball]
+        hinge = [j for j in range(n) if j + 1 not in self.ball and j not in self.motors]
         self.pins.set_data_3d(s[hinge, 0], s[hinge, 1], s[hinge, 2])
-        return [*self.links, *self.axes, self.pins]
+        m = self.motors
+        self.motor_pins.set_data_3d(s[m, 0], s[m, 1], s[m, 2])
+        return [*self.links, *self.axes, self.pins, self.motor_pins]
 
 
 def _figure(
@@ -206,13 +215,27 @@ def _figure(
     return fig, ax
 
 
-def _legend(ax: Axes, ee: bool, ground: bool, ball: bool) -> None:
+def _leg_links(n: int, ee: int | None, ground: int | None) -> dict[int, int]:
+    """Links strictly between the ground and the ee link: 0 forward (leg 1), 1 backward (leg 2)."""
+    if ee is None or ground is None or ee == ground:
+        return {}
+    out = {(ground + k - 1) % n + 1: 0 for k in range(1, (ee - ground) % n)}
+    out.update({(ground - k - 1) % n + 1: 1 for k in range(1, (ground - ee) % n)})
+    return out
+
+
+def _legend(ax: Axes, ee: bool, ground: bool, ball: bool, legs: bool = False, motor: str = "") -> None:
     from matplotlib.lines import Line2D
 
-    h = [
-        Line2D([], [], color=LINK_COLOUR, lw=2.6, label="link"),
-        Line2D([], [], color=AXIS_COLOUR, lw=1.6, label="joint axis"),
-    ]
+    h = [Line2D([], [], color=LINK_COLOUR, lw=2.6, label="link")]
+    if legs:
+        h = [
+            Line2D([], [], color=LEG_COLOURS[0], lw=2.6, label="leg 1"),
+            Line2D([], [], color=LEG_COLOURS[1], lw=2.6, label="leg 2"),
+        ]
+    h.append(Line2D([], [], color=AXIS_COLOUR, lw=1.6, label="joint axis"))
+    if motor:
+        h.append(Line2D([], [], marker="o", ls="", ms=8, color=MOTOR_COLOUR, mec="k", label=motor))
     if ee:
         h.append(Line2D([], [], color=EE_COLOUR, lw=5, label="end effector"))
     if ground:
@@ -270,14 +293,16 @@ def _loop_scene(
             raise ValueError(f"{nm} must be in 1..{n}")
     fig, ax = _figure(sites, list(dirs), size, title, elev, azim)
     given = [np.asarray(f[0], dtype=float) for f in frames]
-    scene = _Scene(ax, sites, list(dirs), size, ee_link, ground_link, set(), labels, given)
-    _legend(ax, ee_link is not None, ground_link is not None, False)
+    motors = (ground_link % n + 1, ground_link) if ground_link is not None else ()
+    scene = _Scene(ax, sites, list(dirs), size, ee_link, ground_link, set(), labels, given, motors)
+    legs = bool(_leg_links(n, ee_link, ground_link))
+    _legend(ax, ee_link is not None, ground_link is not None, False, legs, "motor joint" if motors else "")
     return fig, scene
 
 
 def animate_loop(
     frames: Sequence[Frame],
-    ee_link: int,
+    ee_link: int | None,
     path: str | Path,
     title: str = "",
     *,
@@ -376,8 +401,8 @@ def animate_rrrs(
             s[3] = np.asarray(f[0])[3]
         fig, ax = _figure(sites, [d.copy() for d in dirs], size, title, elev, azim)
         given = [np.asarray(f[0], dtype=float) for f in lf]
-        scene = _Scene(ax, sites, list(dirs), size, None, 4, {4}, True, given)
-        _legend(ax, False, True, True)
+        scene = _Scene(ax, sites, list(dirs), size, None, 4, {4}, True, given, (1,))
+        _legend(ax, False, True, True, motor="input hinge 1 (motor)")
         return fig, scene
 
     if still is not None:

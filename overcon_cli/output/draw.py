@@ -54,7 +54,7 @@ R_RING = 1.0
 R_IN, R_OUT = 0.80, 1.20
 
 
-def _check(blocks: Blocks, ee_link: int, ground_link: int | None) -> int:
+def _check(blocks: Blocks, ee_link: int | None, ground_link: int | None) -> int:
     if not blocks:
         raise ValueError("no blocks")
     joints = [j for _, js in blocks for j in js]
@@ -69,7 +69,7 @@ def _check(blocks: Blocks, ee_link: int, ground_link: int | None) -> int:
         for a, b in itertools.pairwise(js):
             if b != a % n + 1:
                 raise ValueError(f"block {kind}{list(js)} is not contiguous in loop order")
-    if not 1 <= ee_link <= n:
+    if ee_link is not None and not 1 <= ee_link <= n:
         raise ValueError(f"ee_link must be in 1..{n}")
     if ground_link is not None and (not 1 <= ground_link <= n or ground_link == ee_link):
         raise ValueError(f"ground_link must be in 1..{n} and differ from ee_link")
@@ -159,12 +159,13 @@ def _upright_text(ax: Axes, r: float, u: float, n: int, s: str, **kw: Any) -> No
 
 def draw_architecture(
     blocks: Blocks,
-    ee_link: int,
+    ee_link: int | None,
     path: str | Path,
     ground_link: int | None = None,
     legs: tuple[Sequence[int], Sequence[int]] | None = None,
     title: str | None = None,
     mobility: int | None = None,
+    notes: Sequence[str] = (),
 ) -> Path:
     """Draw the loop as a ring of joints with its blocks boxed and marked.
 
@@ -173,8 +174,9 @@ def draw_architecture(
     blocks : sequence of (kind, joints)
         Blocks in loop order; kind is ``P``, ``S``, ``T`` or ``L``; the joints of a block are
         consecutive in the loop (``[6, 7, 1]`` is allowed), all blocks together hold 1..n.
-    ee_link : int
-        End-effector link (link i joins joints i and i + 1).
+    ee_link : int or None
+        End-effector link (link i joins joints i and i + 1); None for a loop without one (a
+        structural group), which then has no legs.
     path : str or Path
         Output file; ``.png``, ``.svg`` or ``.pdf``.
     ground_link : int, optional
@@ -186,6 +188,8 @@ def draw_architecture(
         Figure title (default: the notation).
     mobility : int, optional
         Shown in the middle; default ``n - 5``.
+    notes : sequence of str
+        More lines for the middle (for example the end effector's DoF).
 
     Returns
     -------
@@ -198,7 +202,7 @@ def draw_architecture(
         raise ValueError(f"unsupported picture format {path.suffix!r}: use .png, .svg or .pdf")
     if legs is not None and ground_link is None:
         raise ValueError("legs need ground_link")
-    if ground_link is not None and legs is None:
+    if ground_link is not None and legs is None and ee_link is not None:
         g, e = ground_link, ee_link
         legs = (
             [(g + k - 1) % n + 1 for k in range(1, (e - g) % n + 1)],
@@ -337,9 +341,12 @@ def draw_architecture(
 
     # ---- centre text
     m = n - 5 if mobility is None else mobility
-    info = [f"n = {n} joints", f"M = {m}", f"end effector: link {ee_link}"]
+    info = [f"n = {n} joints", f"M = {m}"]
+    if ee_link is not None:
+        info.append(f"end effector: link {ee_link}")
     if ground_link is not None:
         info.append(f"ground: link {ground_link}")
+    info += list(notes)
     ax.text(0, 0, "\n".join(info), ha="center", va="center", fontsize=11, color="#333333", linespacing=1.6)
 
     # ---- title and legend
@@ -353,9 +360,11 @@ def draw_architecture(
         handles.append(
             Patch(facecolor=KIND_FILL[kind], edgecolor=KIND_EDGE[kind], label=f"{kind}: {KIND_NAMES[kind]}")
         )
-    handles.append(Line2D([], [], color=EE_COLOUR, lw=6, label="end-effector link"))
+    if ee_link is not None:
+        handles.append(Line2D([], [], color=EE_COLOUR, lw=6, label="end-effector link"))
     if ground_link is not None:
         handles.append(Patch(facecolor="white", edgecolor="#333333", hatch="////", label="ground link"))
+    if legs is not None:
         handles.append(Line2D([], [], color=LEG_COLOURS[0], lw=4, label="leg 1"))
         handles.append(Line2D([], [], color=LEG_COLOURS[1], lw=4, label="leg 2"))
         handles.append(

@@ -23,7 +23,16 @@ import networkx as nx
 
 from overcon_cli.model.errors import OutputError
 
-__all__ = ["GRAPH_FORMATS", "from_json", "read_graph", "scalar_graph", "to_dot", "to_json", "write_graph"]
+__all__ = [
+    "GRAPH_FORMATS",
+    "from_json",
+    "graph_text",
+    "read_graph",
+    "scalar_graph",
+    "to_dot",
+    "to_json",
+    "write_graph",
+]
 
 GRAPH_FORMATS = ("graphml", "gml", "json", "dot")
 
@@ -91,29 +100,61 @@ def to_dot(g: nx.Graph) -> str:
     return "\n".join(lines) + "\n"
 
 
+def graph_text(g: nx.Graph, fmt: str) -> str:
+    """The text of ``g`` in ``graphml``, ``gml``, ``json`` or ``dot`` (networkx's own writers)."""
+    if fmt == "graphml":
+        return "\n".join(nx.generate_graphml(scalar_graph(g), prettyprint=True)) + "\n"
+    if fmt == "gml":
+        return "\n".join(nx.generate_gml(scalar_graph(g))) + "\n"
+    if fmt == "json":
+        return to_json(g) + "\n"
+    if fmt == "dot":
+        return to_dot(g)
+    raise OutputError(f"unknown graph format {fmt!r} (known: {', '.join(GRAPH_FORMATS)})")
+
+
 def write_graph(g: nx.Graph, fmt: str, path: str | Path) -> None:
     """Write ``g`` as ``graphml``, ``gml``, ``json`` or ``dot``; a write failure is an OutputError."""
+    text = graph_text(g, fmt)
     try:
-        if fmt == "graphml":
-            nx.write_graphml(scalar_graph(g), str(path))
-        elif fmt == "gml":
-            nx.write_gml(scalar_graph(g), str(path))
-        elif fmt == "json":
-            Path(path).write_text(to_json(g) + "\n", encoding="utf-8")
-        elif fmt == "dot":
-            Path(path).write_text(to_dot(g), encoding="utf-8")
-        else:
-            raise OutputError(f"unknown graph format {fmt!r} (known: {', '.join(GRAPH_FORMATS)})")
+        Path(path).write_text(text, encoding="utf-8")
     except OSError as exc:
         raise OutputError(f"{path}: cannot write: {exc.strerror or exc}") from None
 
 
+def _graphml_id(text: str) -> str | None:
+    """The ``id`` of the ``<graph>`` element (networkx writes the ``id`` attribute there)."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.fromstring(text)
+    for el in root.iter():
+        if el.tag.rsplit("}", 1)[-1] == "graph":
+            return el.get("id")
+    return None
+
+
 def read_graph(fmt: str, path: str | Path) -> nx.Graph:
-    """Read a graph written by :func:`write_graph` (not DOT) back with networkx."""
+    """Read a graph written by :func:`write_graph` (not DOT) back with networkx.
+
+    GraphML keeps the graph's ``id`` as the id of its ``<graph>`` element; it is put back into the
+    graph attributes. GML and GraphML turn lists into ``"; "``-joined strings (see
+    :func:`scalar_graph`) and GML booleans into 0/1.
+    """
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot read: {exc.strerror or exc}") from None
     if fmt == "graphml":
-        return nx.read_graphml(str(path), node_type=int)
+        g = nx.parse_graphml(text, node_type=int)
+        gid = _graphml_id(text)
+        if gid is not None:
+            g.graph["id"] = gid
+        for k in ("node_default", "edge_default"):
+            if not g.graph.get(k):
+                g.graph.pop(k, None)
+        return g
     if fmt == "gml":
-        return nx.read_gml(str(path), destringizer=int)
+        return nx.parse_gml(text, destringizer=int)
     if fmt == "json":
-        return from_json(Path(path).read_text(encoding="utf-8"))
+        return from_json(text)
     raise OutputError(f"cannot read {fmt!r} graphs back")

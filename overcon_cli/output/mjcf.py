@@ -43,12 +43,16 @@ import math
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+if TYPE_CHECKING:
+    from overcon_cli.design.exports import Subject
+
 __all__ = [
+    "Export",
     "SolverSettings",
     "joint_sites",
     "leg_joints",
@@ -56,6 +60,7 @@ __all__ = [
     "model_size",
     "rrrs_to_mjcf",
     "ss_loop_example",
+    "subject_mjcf",
 ]
 
 Closure = Literal["connect", "weld"]
@@ -244,6 +249,14 @@ def _quat(R: FArray) -> FArray:
     return out
 
 
+def _comment_safe(text: str) -> str:
+    """Text that may stand inside an XML comment (no ``--``, no control characters)."""
+    out = "".join(c if c.isprintable() else " " for c in text)
+    while "--" in out:
+        out = out.replace("--", "- -")
+    return out
+
+
 def _fmt(v: ArrayLike) -> str:
     out = []
     for x in np.atleast_1d(np.asarray(v, dtype=float)):
@@ -295,6 +308,7 @@ def _build(
     name: str,
     solver: SolverSettings,
     legs: tuple[list[int], list[int]] | None,
+    note: str = "",
 ) -> str:
     n = len(sites)
     size = model_size(sites)
@@ -606,6 +620,7 @@ def _build(
                 else f"; link {cut} split in two bodies held by a weld"
             )
             + f"; model size {size:.6g}; qpos0 is the witness configuration "
+            + (f"; {_comment_safe(note)} " if note else "")
         ),
     )
     ET.indent(mj, space="  ")
@@ -616,7 +631,7 @@ def loop_to_mjcf(
     points: ArrayLike,
     dirs: ArrayLike,
     ground_link: int,
-    ee_link: int,
+    ee_link: int | None,
     name: str,
     actuated: tuple[int, int] | None = None,
     *,
@@ -624,6 +639,7 @@ def loop_to_mjcf(
     cut: int | None = None,
     solver: SolverSettings | None = None,
     site_offset: float = 0.3,
+    note: str = "",
 ) -> str:
     """MJCF model of a closed single loop of revolute joints driven as a parallel manipulator.
 
@@ -634,8 +650,9 @@ def loop_to_mjcf(
         order.  This configuration becomes ``qpos0``.
     ground_link : int
         Link (1..n) fixed to the world.
-    ee_link : int
-        End-effector link (1..n, not the ground), coloured orange.
+    ee_link : int or None
+        End-effector link (1..n, not the ground), coloured orange; None when the loop has none
+        (the links are then not split into legs).
     name : str
         Model name.
     actuated : tuple of int, optional
@@ -650,6 +667,8 @@ def loop_to_mjcf(
         Solver, constraint and actuator settings.
     site_offset : float
         See :func:`joint_sites`.
+    note : str
+        Added to the comment at the top of the document (where the geometry comes from).
 
     Returns
     -------
@@ -669,9 +688,11 @@ def loop_to_mjcf(
     if len(actuated) != 2 or len(set(actuated)) != 2 or not all(1 <= j <= n for j in actuated):
         raise ValueError(f"actuated must be two distinct joints in 1..{n}, got {actuated}")
     sites = joint_sites(p, d, site_offset)
-    fwd, bwd = leg_joints(n, ground_link, ee_link)
-    # links of each leg strictly between ground and ee: leg 1 links g+1..e-1, leg 2 e+1..g-1
-    legs = (fwd[:-1], [(j - 2) % n + 1 for j in bwd[:-1]])
+    legs: tuple[list[int], list[int]] | None = None
+    if ee_link is not None:
+        fwd, bwd = leg_joints(n, ground_link, ee_link)
+        # links of each leg strictly between ground and ee: leg 1 links g+1..e-1, leg 2 e+1..g-1
+        legs = (fwd[:-1], [(j - 2) % n + 1 for j in bwd[:-1]])
     return _build(
         sites,
         d,
@@ -684,6 +705,7 @@ def loop_to_mjcf(
         name,
         solver or SolverSettings(),
         legs,
+        note,
     )
 
 
@@ -696,6 +718,7 @@ def rrrs_to_mjcf(
     closure: Closure = "connect",
     solver: SolverSettings | None = None,
     site_offset: float = 0.3,
+    note: str = "",
 ) -> str:
     """MJCF model of an RRRS linkage: three hinges and a spherical joint in one loop.
 
@@ -713,7 +736,7 @@ def rrrs_to_mjcf(
         Centre of the spherical joint.
     name : str
         Model name.
-    closure, solver, site_offset
+    closure, solver, site_offset, note
         As in :func:`loop_to_mjcf`.
 
     Returns
@@ -745,4 +768,56 @@ def rrrs_to_mjcf(
         name,
         solver or SolverSettings(),
         ([1, 2, 3], []),
+        note,
     )
+
+
+@dataclass(frozen=True)
+class Export:
+    """An MJCF document of an ``overcon`` subject and what went into it."""
+
+    xml: str
+    ground_link: int
+    motors: tuple[int, ...]
+    ee_link: int | None
+    summary: str
+
+
+def subject_mjcf(subject: Subject, ground: int | None = None, solver: SolverSettings | None = None) -> Export:
+    """The MJCF model of a resolved subject (:func:`overcon_cli.design.exports.resolve`).
+
+    A loop is exported at its certified witness configuration, grounded at ``ground`` (default:
+    the certified ground choice with the largest ee DoF; link ``n`` for a loop without an ee
+    link), with motors on the two joints of the ground link. An RRRS linkage is exported at the
+    closed configuration the subject chose, grounded at link 4, its input hinge 1 motored.
+
+    Raises
+    ------
+    NotConstructible
+        For a loop without certified geometry.
+    DomainError
+        For a ground link that is not a link of the loop or is the ee link.
+    """
+    from overcon_cli.design.exports import LoopSubject
+
+    if isinstance(subject, LoopSubject):
+        pts, dirs = subject.geometry()
+        n = subject.n
+        g = subject.check_ground(ground) if ground is not None else subject.default_ground() or n
+        motors = subject.motors(n, g)
+        choice = subject.ground_choice(g)
+        dof = f", ee DoF {choice.ee_dof}" if choice is not None else ""
+        note = (
+            f"overcon: {subject.id}, certified witness geometry (seed {subject.seed}), "
+            f"mobility {subject.mobility}{dof}; motors on joints {motors[0]} and {motors[1]}"
+        )
+        xml = loop_to_mjcf(pts, dirs, g, subject.ee_link, subject.id, motors, solver=solver, note=note)
+        return Export(xml, g, motors, subject.ee_link, note)
+    hp, hd, c = subject.geometry()
+    a13, a35, a57 = (math.degrees(x) for x in subject.configuration())
+    note = (
+        f"overcon: RRRS {subject.id} ({subject.closure.verdict}) closed at alpha13 = {a13:.6g}, "
+        f"alpha35 = {a35:.6g}, alpha57 = {a57:.6g} deg (residual {subject.residual():.2g} of the scale); "
+        "motor on hinge 1"
+    )
+    return Export(rrrs_to_mjcf(hp, hd, c, subject.id, solver=solver, note=note), 4, (1,), None, note)

@@ -8,6 +8,9 @@ Input, per file: the ``alpha13`` samples (rad) and, per assembly branch, ``alpha
   unwrapped within each closed run, so a branch that turns past 180 degrees stays one curve;
 * the residual is drawn everywhere (log scale) with the closure tolerance, and the alpha13
   ranges where no branch closes are shaded in every panel;
+* a linkage that closes only at isolated inputs (``assemblies``: (alpha13, alpha35, alpha57) in
+  degrees, with its ``verdict``, as :class:`~overcon_cli.kinematics.rrrs.Closure` has them) gets
+  its assemblies marked as diamonds, and the title says where it closes;
 * one file: a figure of three stacked panels with a title and legends; several files: a
   small-multiples grid, one row per file, one column per quantity, shared axes per column
   (``layout="per-file"`` writes one figure per file instead).
@@ -59,12 +62,14 @@ class Trace:
     branches: tuple[BranchTrace, ...]
     tol: float | None = None
     notes: tuple[str, ...] = field(default=())
+    verdict: str = ""
+    assemblies: tuple[tuple[float, float, float], ...] = ()
 
 
 def angle_runs(values: FArray, closed: NDArray[np.bool_]) -> FArray:
     """Angles in degrees, NaN where not closed, unwrapped within each closed run.
 
-    Each run is shifted by a multiple of 360 so that it starts in (-180, 180].
+    Each run is shifted by a multiple of 360 so that the middle of its range lies in (-180, 180].
 
     >>> import numpy as np
     >>> v = np.radians([170, 178, -176, -170, 0, 10])
@@ -83,7 +88,8 @@ def angle_runs(values: FArray, closed: NDArray[np.bool_]) -> FArray:
         while j < n and ok[j]:
             j += 1
         run = np.degrees(np.unwrap(v[i:j]))
-        run -= 360.0 * np.round((run[0] - 1e-9) / 360.0)  # start in (-180, 180]
+        mid = 0.5 * (float(run.min()) + float(run.max()))
+        run -= 360.0 * np.round((mid - 1e-9) / 360.0)  # middle of the range in (-180, 180]
         out[i:j] = run
         i = j
     return out
@@ -125,20 +131,47 @@ def _check(name: str, tr: Any) -> None:
                 raise ValueError(f"{name}: branch {attr} does not match alpha13")
 
 
+def _assemblies(tr: Any) -> list[tuple[float, float, float]]:
+    """Isolated closed configurations (degrees) of a linkage that closes only there, if given."""
+    out = []
+    for a in getattr(tr, "assemblies", ()) or ():
+        if len(a) == 3 and all(np.isfinite(a)):
+            out.append((float(a[0]), float(a[1]), float(a[2])))
+    return out
+
+
 def _summary(tr: Any) -> str:
     closed_any = np.zeros(len(tr.alpha13), bool)
     for b in tr.branches:
         closed_any |= np.asarray(b.closed, bool)
+    verdict = str(getattr(tr, "verdict", "") or "")
+    lead = f"{verdict}: " if verdict else ""
     frac = closed_any.mean()
     if frac == 1:
-        return "closes for every alpha13"
+        return lead + "closes for every α13"
+    asm = _assemblies(tr)
     if frac == 0:
-        return "never closes"
+        if asm:
+            where = ", ".join(f"{a[0]:.1f}°" for a in asm)
+            return lead + f"closes only at α13 = {where}"
+        return lead + "never closes"
     x = np.degrees(np.asarray(tr.alpha13))
     if closed_any.sum() <= 2 and not (closed_any[1:] & closed_any[:-1]).any():
-        return "closes only at " + ", ".join(f"{v:.0f}°" for v in x[closed_any]) + " (rigid)"
+        return lead + "closes only at " + ", ".join(f"{v:.0f}°" for v in x[closed_any])
     spans = _spans(x, closed_any)
-    return "closes on " + ", ".join(f"{max(lo, 0):.0f}–{min(hi, 360):.0f}°" for lo, hi in spans)
+    lo_x, hi_x = float(x.min()), float(x.max())
+    return lead + "closes on " + ", ".join(f"{max(lo, lo_x):.0f}…{min(hi, hi_x):.0f}°" for lo, hi in spans)
+
+
+def _ticks(x: FArray, step: float) -> FArray:
+    """Ticks every ``step`` degrees over the sampled range (-180..180 or 0..360)."""
+    lo = -180.0 if float(np.min(x)) < -1e-9 else 0.0
+    out: FArray = np.arange(lo, lo + 360.0 + 1e-9, step)
+    return out
+
+
+def _wrap180(deg: float) -> float:
+    return (deg + 180.0) % 360.0 - 180.0
 
 
 def _panel_row(axes: Sequence[Axes], tr: Any, show_labels: bool) -> None:
@@ -152,11 +185,13 @@ def _panel_row(axes: Sequence[Axes], tr: Any, show_labels: bool) -> None:
         ax.grid(True, lw=0.4, alpha=0.6)
         ax.set_xlim(x.min(), x.max())
     ax35, ax57, axr = axes
+    drawn = False
     for bi, b in enumerate(tr.branches):
         col = BRANCH_COLOURS[bi % len(BRANCH_COLOURS)]
         ok = np.asarray(b.closed, bool)
         for ax, vals in ((ax35, b.alpha35), (ax57, b.alpha57)):
             y = angle_runs(vals, ok)
+            drawn = drawn or bool(np.isfinite(y).any())
             ax.plot(x, y, color=col, lw=1.6, label=f"branch {bi + 1}")
             alone = _isolated(y)
             if alone.any():  # closed at single samples only: show them as dots
@@ -164,6 +199,28 @@ def _panel_row(axes: Sequence[Axes], tr: Any, show_labels: bool) -> None:
         res = np.asarray(b.residual, float)
         res = np.where(np.isfinite(res), np.maximum(res, 1e-17), np.nan)
         axr.semilogy(x, res, color=col, lw=1.2, label=f"branch {bi + 1}")
+    asm = _assemblies(tr)
+    for a13, a35, a57 in asm:
+        ax35.plot([_wrap180(a13) if x.min() < 0 else a13 % 360], [_wrap180(a35)], "D", color="k", ms=6)
+        ax57.plot([_wrap180(a13) if x.min() < 0 else a13 % 360], [_wrap180(a57)], "D", color="k", ms=6)
+        for ax in axes:
+            ax.axvline(_wrap180(a13) if x.min() < 0 else a13 % 360, color="k", lw=0.6, ls=":")
+    if not drawn:
+        for ax in (ax35, ax57):
+            ax.set_ylim(-180, 180)
+            ax.set_yticks([-180, -90, 0, 90, 180])
+            if not asm:
+                ax.text(
+                    0.5,
+                    0.5,
+                    "does not close",
+                    transform=ax.transAxes,
+                    ha="center",
+                    va="center",
+                    color="#4a5568",
+                    fontsize=9,
+                    style="italic",
+                )
     if getattr(tr, "tol", None):
         axr.axhline(tr.tol, color="k", ls="--", lw=0.9, label="tolerance")
     if show_labels:
@@ -172,13 +229,15 @@ def _panel_row(axes: Sequence[Axes], tr: Any, show_labels: bool) -> None:
         axr.set_ylabel("residual / scale")
 
 
-def _legend_handles(ntraces_branches: int, tol: bool) -> list[Any]:
+def _legend_handles(ntraces_branches: int, tol: bool, assemblies: bool = False) -> list[Any]:
     h: list[Any] = [
         Line2D([], [], color=BRANCH_COLOURS[i % 4], lw=1.8, label=f"branch {i + 1}")
         for i in range(ntraces_branches)
     ]
     if tol:
         h.append(Line2D([], [], color="k", ls="--", lw=0.9, label="closure tolerance"))
+    if assemblies:
+        h.append(Line2D([], [], color="k", marker="D", ls="", ms=6, label="isolated assembly"))
     h.append(Patch(color=OPEN_SHADE, label="loop does not close"))
     return h
 
@@ -197,10 +256,10 @@ def _single(name: str, tr: Any, path: Path, title: str | None) -> Path:
     fig, axes = plt.subplots(3, 1, figsize=(8.0, 7.5), sharex=True)
     _panel_row(axes, tr, True)
     axes[-1].set_xlabel("α13 (deg)")
-    axes[-1].set_xticks(np.arange(0, 361, 45))
+    axes[-1].set_xticks(_ticks(np.degrees(np.asarray(tr.alpha13, dtype=float)), 45))
     nb = len(tr.branches)
     axes[0].legend(
-        handles=_legend_handles(nb, bool(getattr(tr, "tol", None))),
+        handles=_legend_handles(nb, bool(getattr(tr, "tol", None)), bool(_assemblies(tr))),
         fontsize=8,
         loc="upper left",
         bbox_to_anchor=(1.01, 1.0),
@@ -209,7 +268,7 @@ def _single(name: str, tr: Any, path: Path, title: str | None) -> Path:
     axes[0].set_title("joint angle α35")
     axes[1].set_title("joint angle α57")
     axes[2].set_title("closure residual")
-    fig.suptitle(title or f"RRRS closure — {name}: {_summary(tr)}", fontsize=12)
+    fig.suptitle(f"{title or 'RRRS closure'} — {name}: {_summary(tr)}", fontsize=12)
     fig.tight_layout()
     return _save(fig, path)
 
@@ -231,7 +290,8 @@ def plot_rrrs(
         Output picture (.png, .svg, .pdf).  With ``layout="per-file"`` one file per trace is
         written next to it, named ``<stem>-<k>-<name><suffix>``.
     title : str, optional
-        Figure title (default: names what is plotted and, for one file, where it closes).
+        Head of the figure title (default ``RRRS closure``); the title goes on to name the file
+        and where it closes (one file) or how many files the grid shows.
     layout : {"auto", "grid", "per-file"}
         ``auto``: three stacked panels for one file, a small-multiples grid for several.
 
@@ -266,10 +326,12 @@ def plot_rrrs(
     for c, t in enumerate(("α35 (deg)", "α57 (deg)", "residual / scale")):
         axes[0, c].set_title(t, fontsize=10)
         axes[-1, c].set_xlabel("α13 (deg)", fontsize=9)
-        axes[-1, c].set_xticks(np.arange(0, 361, 90))
+        axes[-1, c].set_xticks(_ticks(np.degrees(np.asarray(closures[0][1].alpha13, dtype=float)), 90))
     nb = max(len(tr.branches) for _, tr in closures)
     tol = any(getattr(tr, "tol", None) for _, tr in closures)
-    fig.legend(handles=_legend_handles(nb, tol), loc="lower center", ncol=nb + 2, fontsize=9, frameon=False)
-    fig.suptitle(title or f"RRRS closure of {rows} linkages (one row per file)", fontsize=12)
+    asm = any(_assemblies(tr) for _, tr in closures)
+    handles = _legend_handles(nb, tol, asm)
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=9, frameon=False)
+    fig.suptitle(f"{title or 'RRRS closure'} of {rows} linkages (one row per file)", fontsize=12)
     fig.tight_layout(rect=(0.0, 0.05, 1.0, 1.0))
     return [_save(fig, path)]

@@ -80,8 +80,14 @@ def closure_violation(m: mujoco.MjModel, d: mujoco.MjData) -> float:
     return worst
 
 
-def drive(xml: str, amplitude: float = 1.0, ramp: float = 2.0, hold: float = 0.5) -> DriveResult:
-    """Load ``xml``, ramp ``motor1`` through 0 -> +a -> -a -> 0 (other motors at 0), measure."""
+def drive(
+    xml: str, amplitude: float = 1.0, ramp: float = 2.0, hold: float = 0.5, check_every: int = 1
+) -> DriveResult:
+    """Load ``xml``, ramp ``motor1`` through 0 -> +a -> -a -> 0 (other motors at 0), measure.
+
+    The driven joint is read at every step; the closure (site pairs and equality rows) every
+    ``check_every`` steps and at the holds.
+    """
     import mujoco
 
     m = mujoco.MjModel.from_xml_string(xml)
@@ -98,7 +104,7 @@ def drive(xml: str, amplitude: float = 1.0, ramp: float = 2.0, hold: float = 0.5
     efc = 0.0
     track = 0.0
     qmin = qmax = float(d.qpos[qadr])
-    hold_idx = [round(h / m.opt.timestep) for h in holds]
+    hold_idx = {round(h / m.opt.timestep) for h in holds}
     q_holds = []
     hinge_ids = {
         int(m.joint(j).name[1:]): j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE
@@ -113,10 +119,11 @@ def drive(xml: str, amplitude: float = 1.0, ramp: float = 2.0, hold: float = 0.5
         q = float(d.qpos[qadr])
         qmin, qmax = min(qmin, q), max(qmax, q)
         track = max(track, abs(q - c))
-        viol = max(viol, closure_violation(m, d))
-        ne = int(d.ne)  # equality rows come first in the efc arrays
-        if ne:
-            efc = max(efc, float(np.abs(d.efc_pos[:ne]).max()))
+        if k % check_every == 0 or k in hold_idx:
+            viol = max(viol, closure_violation(m, d))
+            ne = int(d.ne)  # equality rows come first in the efc arrays
+            if ne:
+                efc = max(efc, float(np.abs(d.efc_pos[:ne]).max()))
         if k in hold_idx:
             q_holds.append(q)
             for num, j in hinge_ids.items():

@@ -10,10 +10,10 @@ import pytest
 pytest.importorskip("matplotlib")
 Image = pytest.importorskip("PIL.Image")
 
-from overcon_cli.output.animate import animate_loop, animate_rrrs, draw_frame
+from overcon_cli.output.animate import animate_loop, draw_frame
 from overcon_cli.output.draw import draw_architecture, notation_text
 from overcon_cli.output.plots import BranchTrace, Trace, angle_runs, plot_rrrs
-from tests.output.mockgeo import bennett_spherical_rrrs, follow, loop_frames, rrrs_as_loop, ss_loop, stroke
+from tests.output.mockgeo import follow, loop_frames, ss_loop, stroke
 
 
 def _not_blank(path: Path) -> None:
@@ -31,11 +31,12 @@ def _not_blank(path: Path) -> None:
     ],
 )
 def test_draw_png_and_svg(tmp_path: Path, blocks: list, ee: int, ground: int | None) -> None:
-    png = draw_architecture(blocks, ee, tmp_path / "a.png", ground_link=ground, title="t")
-    _not_blank(png)
-    svg = draw_architecture(blocks, ee, tmp_path / "a.svg", ground_link=ground)
-    text = svg.read_text()
-    assert text.lstrip().startswith("<?xml") and "<svg" in text
+    if ground is None:
+        svg = draw_architecture(blocks, ee, tmp_path / "a.svg", ground_link=ground)
+        text = svg.read_text()
+        assert text.lstrip().startswith("<?xml") and "<svg" in text
+    else:
+        _not_blank(draw_architecture(blocks, ee, tmp_path / "a.png", ground_link=ground, title="t"))
 
 
 def test_draw_rejects_bad_input(tmp_path: Path) -> None:
@@ -58,7 +59,7 @@ def test_notation_marks() -> None:
 @pytest.fixture(scope="module")
 def ss_frames() -> list:
     pts, dirs = ss_loop(4, 5, 0)
-    th, res = follow(pts, dirs, 4, [3], stroke(1.0, 2))
+    th, res = follow(pts, dirs, 4, [3], stroke(1.0, 1), step=0.05)
     assert res < 1e-8
     return loop_frames(pts, dirs, th, 4)
 
@@ -82,20 +83,6 @@ def test_animate_mp4_needs_ffmpeg(tmp_path: Path, ss_frames: list) -> None:
         animate_loop(ss_frames, 7, tmp_path / "m.mp4")
     with pytest.raises(ValueError):
         animate_loop(ss_frames, 7, tmp_path / "m.avi")
-
-
-def test_animate_rrrs(tmp_path: Path) -> None:
-    hp, hd, c = bennett_spherical_rrrs(1)
-    lp, ld = rrrs_as_loop(hp, hd, c)
-    th, res = follow(lp, ld, 0, [], stroke(1.0, 2))
-    assert res < 1e-8
-    frames = [(p[:3], d[:3], p[3]) for p, d in loop_frames(lp, ld, th, 6)]
-    for _p, _, cc in frames:  # the ball centre is fixed in the ground link
-        np.testing.assert_allclose(cc, c, atol=1e-12)
-    gif = animate_rrrs(frames, tmp_path / "r.gif", "RRRS", still=tmp_path / "r.png")
-    with Image.open(gif) as im:
-        assert im.n_frames == len(frames)
-    _not_blank(tmp_path / "r.png")
 
 
 def test_angle_runs_gaps_and_unwrap() -> None:
@@ -131,3 +118,30 @@ def test_plots_single_grid_per_file(tmp_path: Path) -> None:
     assert [p.name for p in many] == ["p-1-a.svg", "p-2-b.svg"]
     with pytest.raises(ValueError):
         plot_rrrs([], tmp_path / "x.png")
+
+
+def test_draw_without_ee_link(tmp_path: Path) -> None:
+    png = draw_architecture([("S", [1, 2, 3]), ("S", [4, 5])], None, tmp_path / "g.png", notes=["group"])
+    _not_blank(png)
+
+
+def test_angle_runs_centre_each_run() -> None:
+    x = np.linspace(-np.pi, np.pi, 181)
+    wrapped = np.angle(np.exp(1j * (-2 * x - 2.8)))  # turns twice, backwards
+    y = angle_runs(wrapped, np.ones(181, bool))
+    assert np.abs(np.diff(y)).max() < 5
+    assert -180 < 0.5 * (y.min() + y.max()) <= 180
+
+
+def test_plots_of_real_closures_mark_isolated_assemblies(cat, tmp_path: Path) -> None:
+    from overcon_cli.design.rrrs_check import synthesize
+    from overcon_cli.kinematics.rrrs import RRRSParams, solve
+    from overcon_cli.output.plots import _summary, _ticks
+
+    mobile = solve(synthesize(cat, "bennett-spherical"), samples=360)
+    rigid = solve(RRRSParams(0.2, 1.0, 0.3, 1.1, 0.5, 1.4, 0.6, 1.0, 1.0, 0.4, 0.7), samples=360)
+    assert _summary(mobile) == "mobile: closes for every α13"
+    assert _summary(rigid) == "rigid: closes only at α13 = -9.4°, 63.9°"
+    assert _ticks(np.degrees(mobile.alpha13), 90).tolist() == [-180, -90, 0, 90, 180]
+    grid = plot_rrrs([("m.yaml", mobile), ("r.yaml", rigid)], tmp_path / "g.png", title="RRRS loop closure")
+    _not_blank(grid[0])

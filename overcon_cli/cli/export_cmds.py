@@ -1,0 +1,354 @@
+"""``overcon export``, ``draw`` and ``animate``: graphs, MuJoCo models, pictures and motions.
+
+Heavy modules (numpy work, networkx writers, matplotlib) are imported inside the commands, so
+``overcon --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import click
+
+from overcon_cli.cli.options import common
+from overcon_cli.cli.state import state
+
+if TYPE_CHECKING:
+    from overcon_cli.design.exports import LoopSubject, Subject
+
+__all__ = ["COMMANDS", "animate_cmd", "draw_cmd", "export_cmd"]
+
+EXPORT_FORMATS = ("graphml", "gml", "json", "dot", "mjcf")
+SUFFIX_FORMATS = {
+    ".graphml": "graphml",
+    ".gml": "gml",
+    ".json": "json",
+    ".dot": "dot",
+    ".gv": "dot",
+    ".xml": "mjcf",
+    ".mjcf": "mjcf",
+}
+PICTURE_SUFFIXES = (".png", ".svg", ".pdf")
+ANIMATION_SUFFIXES = (".gif", ".html", ".mp4")
+PLOT_HINT = "pip install 'overcon[plot]'"
+_LOOP_ONLY = (
+    "'{command}' takes a bonding, structural group or example id; "
+    "for an RRRS linkage use 'overcon animate' or 'overcon export'"
+)
+
+seed_option = click.option(
+    "--seed",
+    type=click.IntRange(0, 2**32 - 1),
+    default=0,
+    show_default=True,
+    help="Seed of the certified witness geometry of a bonding.",
+)
+ground_option = click.option(
+    "--ground",
+    type=click.IntRange(min=1),
+    default=None,
+    metavar="LINK",
+    help="Ground link (not the ee link); default: the certified ground choice with the largest ee DoF.",
+)
+
+
+def _target(ctx: click.Context, _: click.Parameter, value: str) -> str:
+    if not value.strip():
+        raise click.BadParameter("must be an id or a params file", ctx)
+    return value
+
+
+def _resolve(target: str, seed: int) -> Subject:
+    from overcon_cli.design.exports import resolve
+
+    return resolve(state().catalog(), target, seed)
+
+
+def _ground(subject: Subject, ground: int | None) -> int | None:
+    """The ground link to use: checked ``--ground`` or the default (None for an RRRS linkage)."""
+    from overcon_cli.design.exports import LoopSubject
+    from overcon_cli.model.errors import DomainError
+
+    if not isinstance(subject, LoopSubject):
+        if ground not in (None, 4):
+            raise DomainError(f"--ground {ground}: an RRRS linkage is grounded at link 4 (ball to hinge 1)")
+        return None
+    return subject.check_ground(ground) if ground is not None else subject.default_ground()
+
+
+def _write_text(path: str, text: str) -> None:
+    from overcon_cli.model.errors import OutputError
+
+    if path == "-":
+        sys.stdout.write(text)
+        return
+    try:
+        Path(path).write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot write: {exc.strerror or exc}") from None
+
+
+def _where(path: str) -> str:
+    return "standard output" if path == "-" else path
+
+
+def _need_plot(command: str) -> None:
+    """matplotlib and pillow, or a DependencyError with the install hint."""
+    from overcon_cli.model.errors import DependencyError
+
+    for module, name in (("matplotlib", "matplotlib"), ("PIL", "pillow")):
+        try:
+            __import__(module)
+        except ImportError:
+            raise DependencyError(f"{command} needs {name}: {PLOT_HINT}") from None
+
+
+def _suffix(path: str, allowed: tuple[str, ...], what: str) -> str:
+    suffix = Path(path).suffix.lower()
+    if suffix not in allowed:
+        raise click.BadParameter(
+            f"{path!r}: unsupported {what} format {suffix or '(none)'!r} (use {', '.join(allowed)})",
+            param_hint="'-o'",
+        )
+    return suffix
+
+
+def _saving(path: str, call: Any, *args: Any, **kwargs: Any) -> Any:
+    """Run a picture writer; file-system failures become one-line OutputErrors."""
+    from overcon_cli.model.errors import OutputError
+
+    try:
+        return call(*args, **kwargs)
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot write: {exc.strerror or exc}") from None
+
+
+@click.command("export")
+@click.argument("target", metavar="ID|PARAMS.yaml", callback=_target)
+@click.option(
+    "--to",
+    "to",
+    type=click.Choice(EXPORT_FORMATS),
+    default=None,
+    help="Format (default from the -o suffix: .graphml .gml .json .dot/.gv .xml/.mjcf).",
+)
+@click.option(
+    "-o",
+    "--output",
+    "out",
+    type=click.Path(dir_okay=False, allow_dash=True),
+    required=True,
+    help="Output file ('-' for stdout).",
+)
+@ground_option
+@seed_option
+@common
+def export_cmd(target: str, to: str | None, out: str, ground: int | None, seed: int) -> None:
+    """Export a bonding, group, example or RRRS linkage as a graph or a MuJoCo (MJCF) model.
+
+    Graphs (graphml, gml, json with networkx's writers; dot): links are nodes (role, junction),
+    joints are edges (joint number, kind P/S/T/L, or R/SPH for RRRS, and block); graph
+    attributes carry the id, mobility, ee link, conditions (DH and paper), notation, relation and
+    whether it is certified. mjcf: the certified witness geometry as a tree of bodies from the
+    ground link, the loop cut at one joint and closed by <equality> constraints, one position
+    actuator on each leg's first joint (RRRS: hinge 1), contacts off. Writing MJCF does not need
+    mujoco; open it with 'python -m mujoco.viewer --mjcf=FILE'.
+    """
+    fmt = to or SUFFIX_FORMATS.get(Path(out).suffix.lower())
+    if fmt is None:
+        raise click.UsageError(f"cannot tell the format from {out!r}: give --to {'|'.join(EXPORT_FORMATS)}")
+    st = state()
+    subject = _resolve(target, seed)
+    g = _ground(subject, ground)
+    if fmt == "mjcf":
+        from overcon_cli.output.mjcf import subject_mjcf
+
+        exp = subject_mjcf(subject, g)
+        _write_text(out, exp.xml)
+        st.info(
+            f"wrote {_where(out)}: MJCF of {subject.id}, ground link {exp.ground_link}, "
+            f"motor{'s' if len(exp.motors) > 1 else ''} on joint{'s' if len(exp.motors) > 1 else ''} "
+            + " and ".join(map(str, exp.motors))
+        )
+        return
+    from overcon_cli.design.exports import LoopSubject
+    from overcon_cli.output.graphs import graph_text
+
+    graph = subject.graph(ground) if isinstance(subject, LoopSubject) else subject.graph()
+    _write_text(out, graph_text(graph, fmt))
+    st.info(
+        f"wrote {_where(out)}: {fmt} graph of {subject.id} ({graph.number_of_nodes()} links, "
+        f"{graph.number_of_edges()} joints)"
+    )
+
+
+def _loop_only(subject: Subject, command: str) -> LoopSubject:
+    from overcon_cli.design.exports import LoopSubject
+
+    if not isinstance(subject, LoopSubject):
+        raise click.UsageError(_LOOP_ONLY.format(command=command))
+    return subject
+
+
+def _draw_ground(value: str | None) -> int | str | None:
+    if value is None or value == "auto":
+        return None
+    if value == "none":
+        return "none"
+    try:
+        g = int(value)
+    except ValueError:
+        raise click.BadParameter(
+            f"{value!r} is not a link number, 'auto' or 'none'", param_hint="'--ground'"
+        ) from None
+    if g < 1:
+        raise click.BadParameter(f"{g} is not a link number (>= 1)", param_hint="'--ground'")
+    return g
+
+
+@click.command("draw")
+@click.argument("ident", metavar="ID", callback=_target)
+@click.option(
+    "-o",
+    "--output",
+    "out",
+    type=click.Path(dir_okay=False),
+    required=True,
+    help="Picture file: .png, .svg or .pdf.",
+)
+@click.option(
+    "--ground",
+    "ground_text",
+    default=None,
+    metavar="LINK|auto|none",
+    help="Ground link to highlight with its two legs and motors (auto: the certified ground with the "
+    "largest ee DoF; none: the architecture only).",
+)
+@click.option("--title", default=None, help="Picture title (default: the id and the notation).")
+@seed_option
+@common
+def draw_cmd(ident: str, out: str, ground_text: str | None, title: str | None, seed: int) -> None:
+    """Draw an architecture: the loop as a ring of joints, each block boxed and marked.
+
+    Overline for parallel axes, parentheses for axes through one point, ⊥ for skew-perpendicular,
+    braces for Bennett-type blocks; joint numbers, the end-effector link, and the ground link with
+    the two legs and their motor joints. Needs matplotlib (the 'plot' extra).
+    """
+    _suffix(out, PICTURE_SUFFIXES, "picture")
+    _need_plot("draw")
+    st = state()
+    from overcon_cli.design.exports import is_params_file
+
+    if is_params_file(ident):
+        raise click.UsageError(_LOOP_ONLY.format(command="draw"))
+    subject = _loop_only(_resolve(ident, seed), "draw")
+    choice = _draw_ground(ground_text)
+    g: int | None
+    if choice == "none":
+        g = None
+    elif isinstance(choice, int):
+        g = subject.check_ground(choice)
+    else:
+        g = subject.default_ground()
+    from overcon_cli.output.draw import draw_architecture
+
+    notes = []
+    gc = subject.ground_choice(g) if g is not None else None
+    if gc is not None:
+        notes.append(f"ee DoF {gc.ee_dof} of {subject.mobility}")
+    if subject.kind == "group":
+        notes.append("structural group (Table 5)")
+    elif not subject.certified:
+        notes.append("not certified")
+    blocks = [(b.kind, list(b.joints)) for b in subject.loop.blocks]
+    from overcon_cli.output.draw import notation_text
+
+    head = title if title is not None else f"{subject.id}:   " + notation_text(blocks, subject.ee_link)
+    _saving(
+        out,
+        draw_architecture,
+        blocks,
+        subject.ee_link,
+        out,
+        ground_link=g,
+        title=head,
+        mobility=subject.mobility,
+        notes=notes,
+    )
+    st.info(f"wrote {out}: {subject.id}" + (f", ground link {g}" if g is not None else ""))
+
+
+@click.command("animate")
+@click.argument("target", metavar="ID|PARAMS.yaml", callback=_target)
+@click.option(
+    "-o",
+    "--output",
+    "out",
+    type=click.Path(dir_okay=False),
+    required=True,
+    help="Animation: .gif, .html (one self-contained file) or .mp4 (needs ffmpeg).",
+)
+@click.option(
+    "--frames",
+    type=click.IntRange(2, 400),
+    default=40,
+    show_default=True,
+    help="Number of frames.",
+)
+@click.option("--fps", type=click.IntRange(1, 60), default=15, show_default=True, help="Frames per second.")
+@click.option(
+    "--still",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Also write the first frame (the exported configuration) as a picture (.png, .svg, .pdf).",
+)
+@ground_option
+@seed_option
+@common
+def animate_cmd(
+    target: str, out: str, frames: int, fps: int, still: str | None, ground: int | None, seed: int
+) -> None:
+    """Animate a bonding (its certified witness geometry) or an RRRS linkage along its motion.
+
+    A bonding moves from its witness configuration along the certified motion (the first motor
+    turning, the second held) until a joint has turned 1 rad, and back; an RRRS linkage turns
+    through its range of alpha13. Axes are lines, links segments, the end effector orange, the
+    ground dark. Needs matplotlib and pillow (the 'plot' extra).
+    """
+    suffix = _suffix(out, ANIMATION_SUFFIXES, "animation")
+    if still is not None:
+        _suffix(still, PICTURE_SUFFIXES, "picture")
+    _need_plot("animate")
+    from overcon_cli.model.errors import DependencyError
+
+    if suffix == ".mp4":
+        from matplotlib import animation
+
+        if not animation.writers.is_available("ffmpeg"):
+            raise DependencyError(
+                "writing .mp4 needs ffmpeg on PATH (not found); write .gif or .html instead"
+            )
+    st = state()
+    subject = _resolve(target, seed)
+    g = _ground(subject, ground)
+    from overcon_cli.design.exports import LoopSubject
+    from overcon_cli.output.animate import animate_loop, animate_rrrs, draw_frame
+
+    if isinstance(subject, LoopSubject):
+        fr = subject.frames(frames, g)
+        count = len(fr)
+        head = f"{subject.id}: certified motion" + (f", ground link {g}" if g is not None else "")
+        if still is not None:
+            _saving(still, draw_frame, fr, subject.ee_link, still, 0, head, ground_link=g)
+        _saving(out, animate_loop, fr, subject.ee_link, out, head, ground_link=g, fps=fps)
+    else:
+        rf = subject.frames(frames)
+        count = len(rf)
+        head = f"RRRS {subject.id}: {subject.closure.verdict}"
+        _saving(out, animate_rrrs, rf, out, head, fps=fps, still=still)
+    st.info(f"wrote {out}: {count} frames of {subject.id}")
+
+
+COMMANDS = [export_cmd, draw_cmd, animate_cmd]

@@ -1,0 +1,534 @@
+"""What ``overcon export``, ``draw`` and ``animate`` show, resolved from an id or a params file.
+
+* An id of a bonding, a structural group (``sg-N``) or a Table 9 example (``ex-9.N``) gives a
+  :class:`LoopSubject`: its tagged loop graph with the graph attributes (id, mobility, ee link,
+  conditions in the DH and the paper's convention, notation, relation, certified), its certified
+  witness geometry (:func:`~overcon_cli.design.catalogue.certify_loop` with the seed) and closed
+  configurations along its motion, followed by continuation from the witness.
+* A ``params.yaml`` file gives an :class:`RRRSSubject`: the linkage of Fig. 2 with its hinge axes
+  and ball centre at a closed configuration (on the first moving branch, or at an assembly of a
+  rigid linkage) and closed configurations along its motion.
+
+Geometry of an RRRS linkage (Fig. 2): hinge 1 is the z axis (``e2``) of the ground frame, hinge 2
+passes through ``a13 e2 + a24 e3`` with direction ``e4``, hinge 3 through
+``a13 e2 + a24 e3 + a35 e4 + a46 e5`` with direction ``e6``, and the ball centre is
+``(xc, yc, zc) = a13 e2 + ... + a68 e7`` (Eq. 8). The loop is hinge 1, 2, 3, ball; link 4 (ball
+to hinge 1) is the ground.
+
+>>> from overcon_cli.data.catalog import load_catalog
+>>> s = resolve(load_catalog(), "sg2-M4-P4S5-e1")
+>>> s.n, s.ee_link, s.default_ground(), s.graph().graph["certified"]
+(9, 1, 6, True)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from overcon_cli.design.catalogue import Certification, GroundChoice, certify_bonding
+from overcon_cli.design.lookup import find
+from overcon_cli.design.verification import select_jobs
+from overcon_cli.kinematics.certify import from_witness
+from overcon_cli.kinematics.certify import legs as loop_legs
+from overcon_cli.kinematics.continuation import StepControl, follow_path
+from overcon_cli.kinematics.rrrs import solve
+from overcon_cli.kinematics.rrrs.chain import closure_residual, unit_vectors
+from overcon_cli.kinematics.screws import Array, closure_and_jacobian, rank_and_kernel, twists, unit
+from overcon_cli.model.chain import loop_graph
+from overcon_cli.model.errors import DomainError, NotConstructible, one_line
+
+if TYPE_CHECKING:
+    import networkx as nx
+
+    from overcon_cli.data.catalog import Catalog
+    from overcon_cli.kinematics.rrrs import Closure, RRRSParams
+    from overcon_cli.model.loop import Loop
+
+__all__ = [
+    "DEFAULT_FRAMES",
+    "PARAMS_SUFFIXES",
+    "RRRS_SAMPLES",
+    "LoopSubject",
+    "RRRSSubject",
+    "Subject",
+    "axes_at",
+    "is_params_file",
+    "loop_motion",
+    "resolve",
+    "rrrs_axes",
+    "rrrs_graph",
+]
+
+DEFAULT_FRAMES = 40
+"""Frames of an animation unless asked otherwise."""
+PARAMS_SUFFIXES = (".yaml", ".yml")
+RRRS_SAMPLES = 720
+"""alpha13 samples (0.5 degree) of the RRRS closure the frames are taken from."""
+REACH_RAD = 1.0
+"""How far (largest joint turn, rad) a loop's motion is followed from its witness: the certified path."""
+
+
+def is_params_file(target: str) -> bool:
+    """Whether ``target`` names an RRRS params file rather than an id (by suffix or existence)."""
+    return target.lower().endswith(PARAMS_SUFFIXES) or Path(target).is_file()
+
+
+# ----------------------------------------------------------------------------- loops
+
+
+def _exp(xi: Array, t: float) -> Array:
+    """4x4 rigid motion of the unit revolute twist ``xi = (w, p x w)`` by angle ``t``."""
+    w, v = xi[:3], xi[3:]
+    W = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+    R = np.eye(3) + math.sin(t) * W + (1.0 - math.cos(t)) * (W @ W)
+    q = np.cross(w, v)  # the point of the axis nearest the origin
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, q - R @ q
+    return T
+
+
+def axes_at(points: Array, dirs: Array, th: Array, ground: int | None = None) -> tuple[Array, Array]:
+    """The witness axes carried to the closed configuration ``th``, seen from the ground link.
+
+    Joint ``i``'s point and direction move with ``exp(xi_1 th_1) ... exp(xi_{i-1} th_{i-1})`` (the
+    pose of link ``i - 1``; link ``n`` is the base). With ``ground`` everything is re-expressed in
+    that link's frame, so the ground link keeps its witness pose. Unlike
+    :func:`~overcon_cli.kinematics.certify.moved_axes` the given points move with their links
+    (they are not replaced by the points nearest the origin), so links keep their shape.
+    """
+    p = np.asarray(points, dtype=float)
+    d = unit(np.asarray(dirs, dtype=float))
+    n = len(p)
+    xis = twists(p, d)
+    poses = [np.eye(4)]
+    for i in range(n):
+        poses.append(poses[-1] @ _exp(xis[i], float(th[i])))
+    G = np.eye(4) if ground is None or ground % n == 0 else np.linalg.inv(poses[ground])
+    out_p, out_d = np.empty_like(p), np.empty_like(d)
+    for i in range(n):
+        T = G @ poses[i]
+        out_p[i] = T[:3, :3] @ p[i] + T[:3, 3]
+        out_d[i] = T[:3, :3] @ d[i]
+    return out_p, out_d
+
+
+def _first_tangent(K: Array, motors: tuple[int, int] | None) -> Array:
+    """The kernel direction that turns the first motor most with the second one held."""
+    if motors is not None:
+        r1, r2 = K[motors[0] - 1], K[motors[1] - 1]
+        c = r1 - (r1 @ r2) / (r2 @ r2) * r2 if float(r2 @ r2) > 1e-12 else r1
+        if float(np.linalg.norm(c)) > 1e-6:
+            out: Array = K @ (c / np.linalg.norm(c))
+            return out
+    out = K[:, 0]
+    return out
+
+
+def loop_motion(
+    points: Array,
+    dirs: Array,
+    steps: int,
+    motors: tuple[int, int] | None = None,
+    reach: float = REACH_RAD,
+) -> list[Array]:
+    """Closed configurations from the witness (``th = 0``) along the motion, ``steps`` + 1 at most.
+
+    The motion starts along the kernel direction that turns ``motors[0]`` with ``motors[1]`` held
+    (else the first kernel direction) and is followed in ``steps`` equal pieces by
+    :func:`~overcon_cli.kinematics.continuation.follow_path` until some joint has turned ``reach``;
+    when it stops early the other way is tried and the longer run kept.
+    """
+    xis = twists(np.asarray(points, dtype=float), unit(np.asarray(dirs, dtype=float)))
+    n = len(xis)
+    th0 = np.zeros(n)
+    rank0, K = rank_and_kernel(closure_and_jacobian(xis, th0)[1])
+    if K.shape[1] == 0 or steps < 1:
+        return [th0]
+    t0 = _first_tangent(K, motors)
+    seg = reach / steps
+    control = StepControl(h0=min(0.05, seg), h_max=max(seg, 1e-3), target_rad=seg)
+    best: list[Array] = []
+    for sign in (1.0, -1.0):
+        run, th, t = [th0], th0, sign * t0
+        for _ in range(4 * steps):
+            p = follow_path(xis, th, t, rank0, control)
+            if not p.ok:
+                break
+            new = np.asarray(p.samples[-1], dtype=float)
+            _, Kn = rank_and_kernel(closure_and_jacobian(xis, new)[1])
+            moved = Kn @ (Kn.T @ (new - th))
+            if float(np.linalg.norm(moved)) < 1e-12:
+                break
+            th, t = new, unit(moved)
+            run.append(th)
+            if float(np.abs(th - th0).max()) >= reach - 1e-9:
+                break
+        if len(run) > len(best):
+            best = run
+        if float(np.abs(best[-1] - th0).max()) >= reach - 1e-9:
+            break
+    return best
+
+
+@dataclass(frozen=True)
+class LoopSubject:
+    """A bonding, structural group or example with its certification and witness geometry."""
+
+    id: str
+    kind: str  # bonding | group | example
+    cls: str
+    loop: Loop
+    mobility: int
+    certification: Certification
+    notation: str
+    notation_ascii: str
+    conditions: tuple[str, ...]
+    conditions_paper: tuple[str, ...]
+    relation: str | None
+    seed: int
+
+    @property
+    def n(self) -> int:
+        """Number of joints (and links)."""
+        return self.loop.n
+
+    @property
+    def ee_link(self) -> int | None:
+        """The end-effector link (None for a structural group or an example)."""
+        return self.loop.ee_link
+
+    @property
+    def certified(self) -> bool:
+        """Whether the witness geometry is certified to have the loop's mobility."""
+        return self.certification.certified
+
+    def graph_attrs(self) -> dict[str, Any]:
+        """Graph attributes of the exported graph."""
+        c = self.certification
+        ee = self.ee_link
+        return {
+            "id": self.id,
+            "kind": self.kind,
+            "class": self.cls,
+            "mobility": self.mobility,
+            "ee_link": ee if ee is not None else "",
+            "ee_joints": [ee, ee % self.n + 1] if ee is not None else [],
+            "notation": self.notation,
+            "notation_ascii": self.notation_ascii,
+            "conditions": list(self.conditions),
+            "conditions_paper": list(self.conditions_paper),
+            "relation": self.relation or "",
+            "certified": c.certified,
+            "certification": c.reason or f"mobility {self.mobility} certified (seed {self.seed})",
+            "ee_dof": c.ee_dof if c.ee_dof is not None else "",
+        }
+
+    def graph(self, ground: int | None = None) -> nx.Graph:
+        """The tagged loop graph (links = nodes, joints = edges) with :meth:`graph_attrs`."""
+        attrs = self.graph_attrs()
+        if ground is not None:
+            attrs["ground_link"] = self.check_ground(ground)
+        return loop_graph(self.loop.with_ground(ground), attrs)
+
+    def ground_choice(self, ground: int) -> GroundChoice | None:
+        """The certified ground choice of that link (up to the loop's symmetries), if any."""
+        by = {g.ground: g for g in self.certification.ground_choices}
+        if ground in by:
+            return by[ground]
+        for s in self.loop.symmetries():
+            if self.ee_link is not None and s[self.ee_link] == self.ee_link and s[ground] in by:
+                return by[s[ground]]
+        return None
+
+    def default_ground(self) -> int | None:
+        """The certified ground choice with the largest ee DoF (the lowest link on ties)."""
+        grounds = self.certification.ground_choices
+        if not grounds:
+            return None
+        best = max(g.ee_dof for g in grounds)
+        return min(g.ground for g in grounds if g.ee_dof == best)
+
+    def check_ground(self, ground: int) -> int:
+        """``ground`` if it is a link of the loop other than the ee link, else a DomainError."""
+        n, ee = self.n, self.ee_link
+        if not 1 <= ground <= n:
+            raise DomainError(f"--ground {ground}: {self.id} has links 1..{n}")
+        if ground == ee:
+            raise DomainError(
+                f"--ground {ground}: link {ee} is the end effector of {self.id}; "
+                f"choose another link of 1..{n}"
+            )
+        return ground
+
+    def legs(self, ground: int) -> tuple[tuple[int, ...], tuple[int, ...]] | None:
+        """The joints of the two legs from the ee link to the ground link (None without ee)."""
+        return None if self.ee_link is None else loop_legs(self.n, self.ee_link, ground)
+
+    @staticmethod
+    def motors(n: int, ground: int) -> tuple[int, int]:
+        """The two joints of the ground link, each leg's first joint from the ground."""
+        return (ground % n + 1, ground)
+
+    def geometry(self) -> tuple[Array, Array]:
+        """Points and unit directions of the certified witness axes.
+
+        Raises
+        ------
+        NotConstructible
+            When the loop is not certified (no relation builds it, or it does not move so).
+        """
+        c = self.certification
+        if self.mobility < 1:
+            raise NotConstructible(
+                f"{self.id}: a structural group has mobility 0 and does not move; "
+                "export its graph (--to graphml|gml|json|dot) or one of its bondings"
+            )
+        if not c.certified or not c.witness:
+            raise NotConstructible(f"{self.id}: no certified geometry ({one_line(c.reason, 200)})")
+        return from_witness(c.witness)
+
+    def configurations(self, frames: int, ground: int | None = None) -> list[Array]:
+        """Closed joint angles (from the witness) for ``frames`` frames: out along the motion and back."""
+        pts, dirs = self.geometry()
+        g = ground if ground is not None else self.default_ground()
+        motors = self.motors(self.n, g) if g is not None else None
+        half = max(1, frames // 2)
+        path = loop_motion(pts, dirs, 2 * half, motors)
+        if len(path) < 2:
+            raise DomainError(f"{self.id}: the motion could not be followed from the witness")
+        pick = [path[round(i * (len(path) - 1) / half)] for i in range(half + 1)]
+        return pick + pick[-2:0:-1]
+
+    def frames(self, frames: int, ground: int | None = None) -> list[tuple[Array, Array]]:
+        """The axes (points, directions) at :meth:`configurations`, in the ground link's frame."""
+        pts, dirs = self.geometry()
+        g = ground if ground is not None else self.default_ground()
+        return [axes_at(pts, dirs, th, g) for th in self.configurations(frames, g)]
+
+
+# ----------------------------------------------------------------------------- RRRS
+
+
+def rrrs_axes(p: RRRSParams, a13: float, a35: float, a57: float) -> tuple[Array, Array, Array]:
+    """Hinge points (3, 3), hinge directions (3, 3) and ball centre (3,) at the given angles (rad).
+
+    The hinge points are the feet of the common normals (``a13 e2``, ``a13 e2 + a24 e3``,
+    ``a13 e2 + a24 e3 + a35 e4 + a46 e5``), so the link segments between them are the links.
+    """
+    e3, e4, e5, e6, _ = (
+        np.array([float(c[0]) for c in v])
+        for v in unit_vectors(p, np.array([a13]), np.array([a35]), np.array([a57]))
+    )
+    e2 = np.array([0.0, 0.0, 1.0])
+    h1 = p.a13 * e2
+    h2 = h1 + p.a24 * e3
+    h3 = h2 + p.a35 * e4 + p.a46 * e5
+    hp = np.vstack([h1, h2, h3])
+    hd = np.vstack([e2, e4, e6])
+    return hp, hd, np.array([p.xc, p.yc, p.zc])
+
+
+def rrrs_graph(name: str, attrs: dict[str, Any] | None = None) -> nx.Graph:
+    """The graph of an RRRS linkage: links 1-4 (4 = ground), hinges 1-3 (``R``), ball 4 (``SPH``)."""
+    import networkx as nx
+
+    g = nx.Graph(id=name, n=4, **dict(attrs or {}))
+    for link in range(1, 5):
+        g.add_node(link, role="ground" if link == 4 else "link", junction="", joints=[link, link % 4 + 1])
+    for j in range(1, 5):
+        a, b = (j - 2) % 4 + 1, j
+        g.add_edge(a, b, joint=j, kind="SPH" if j == 4 else "R", block=0 if j < 4 else 1)
+    return g
+
+
+def _wrapped(a: Array) -> Array:
+    out: Array = np.abs(np.angle(np.exp(1j * a)))
+    return out
+
+
+@dataclass(frozen=True)
+class RRRSSubject:
+    """An RRRS linkage of a params file with its closure and a walk along its motion."""
+
+    id: str
+    file: str
+    params: RRRSParams
+    closure: Closure
+    walk: Array = field(repr=False)  # (k, 3): alpha13, alpha35, alpha57 (rad) along the motion
+    start: int  # index into walk of the configuration exported
+    periodic: bool  # the walk is a full turn of alpha13
+    families: tuple[str, ...] = ()
+
+    @property
+    def moving(self) -> bool:
+        """Whether the linkage closes on an interval of alpha13."""
+        return len(self.walk) > 1
+
+    def configuration(self) -> tuple[float, float, float]:
+        """The closed configuration exported (alpha13, alpha35, alpha57 in rad)."""
+        a = self.walk[self.start]
+        return float(a[0]), float(a[1]), float(a[2])
+
+    def geometry(self) -> tuple[Array, Array, Array]:
+        """Hinge points, hinge directions and ball centre at :meth:`configuration`."""
+        return rrrs_axes(self.params, *self.configuration())
+
+    def residual(self) -> float:
+        """Closure residual of Eq. (8) at :meth:`configuration`, relative to the link scale."""
+        a = self.configuration()
+        return float(closure_residual(self.params, *(np.array([x]) for x in a))[0])
+
+    def frames(self, frames: int) -> list[tuple[Array, Array, Array]]:
+        """``frames`` configurations along the motion (a full turn, or there and back).
+
+        Raises
+        ------
+        DomainError
+            For a linkage that closes only at isolated inputs (nothing moves).
+        """
+        if not self.moving:
+            raise DomainError(
+                f"{self.file}: {self.closure.verdict}: {one_line(self.closure.reason, 160)}; nothing moves"
+            )
+        k = len(self.walk)
+        frames = max(2, frames)
+        if self.periodic:
+            idx = [(self.start + round(i * k / frames)) % k for i in range(frames)]
+        else:
+            half = max(1, frames // 2)
+            there = [round(i * (k - 1) / half) for i in range(half + 1)]
+            idx = there + there[-2:0:-1]
+        return [rrrs_axes(self.params, *map(float, self.walk[i])) for i in idx]
+
+    def graph(self) -> nx.Graph:
+        """The tagged graph of the linkage with its parameters and verdict as graph attributes."""
+        c = self.closure
+        attrs: dict[str, Any] = {
+            "kind": "RRRS",
+            "file": self.file,
+            "verdict": c.verdict,
+            "mobility": 1 if c.verdict == "mobile" else 0,
+            "reason": c.reason,
+            "families": list(self.families),
+            "motion_deg": [f"{lo:g}..{hi:g}" for lo, hi in c.motion],
+        }
+        attrs.update({k: v for k, v in self.params.to_mapping("deg").items() if k not in ("name", "angles")})
+        return rrrs_graph(self.id, attrs)
+
+
+def _walk(c: Closure) -> tuple[Array, int, bool]:
+    """alpha13, alpha35, alpha57 along the first moving branch, continued across branches.
+
+    At every sample the closed solution (of any branch) nearest the previous one is taken, so a
+    motion that passes from one branch to the other stays one curve. Returns the walk, the index
+    of the configuration to export and whether the walk is a full turn.
+    """
+    th = np.asarray(c.alpha13, dtype=float)
+    k = len(th)
+    moving = [b for b in c.branches if b.genuine] or [b for b in c.branches if b.motion]
+    if not moving:
+        if not c.assemblies:
+            raise DomainError(f"{c.params.name or 'the linkage'}: {c.verdict}: {one_line(c.reason, 200)}")
+        a = np.radians(np.asarray(c.assemblies[0], dtype=float))
+        return a.reshape(1, 3), 0, False
+    first = moving[0]
+    closed = np.zeros(k, bool)
+    for b in c.branches:
+        closed |= np.asarray(b.closed, bool)
+    ok = np.asarray(first.closed, bool)
+    periodic = bool(closed.all())
+    if periodic:
+        i0 = int(np.flatnonzero(ok)[0])
+        order = [(i0 + j) % k for j in range(k)]
+    else:  # the closed run containing the first closed sample of the branch, whole
+        i0 = int(np.flatnonzero(ok)[0])
+        lo = i0
+        while closed[(lo - 1) % k] and (lo - 1) % k != i0:
+            lo -= 1
+        order = []
+        j = lo
+        while closed[j % k] and len(order) < k:
+            order.append(j % k)
+            j += 1
+    prev = np.array([first.alpha35[order[0]], first.alpha57[order[0]]])
+    if not ok[order[0]]:
+        prev = np.array([first.alpha35[i0], first.alpha57[i0]])
+    rows = []
+    for i in order:
+        cands = [np.array([b.alpha35[i], b.alpha57[i]]) for b in c.branches if b.closed[i]]
+        best = min(cands, key=lambda v: float(_wrapped(v - prev).sum()))
+        rows.append((th[i], best[0], best[1]))
+        prev = best
+    walk = np.asarray(rows, dtype=float)
+    if periodic:
+        return walk, 0, True
+    return walk, len(walk) // 2, False  # the middle of a limited run: room to move both ways
+
+
+def _rrrs_subject(catalog: Catalog, target: str) -> RRRSSubject:
+    from overcon_cli.data.params import load_params
+    from overcon_cli.design.rrrs_check import member_of
+
+    p = load_params(target)
+    c = solve(p, samples=RRRS_SAMPLES)
+    try:
+        walk, start, periodic = _walk(c)
+    except DomainError as exc:
+        raise DomainError(f"{one_line(target, 160)}: {exc}") from None
+    fams = member_of(catalog, p) if c.verdict == "mobile" else ()
+    return RRRSSubject(p.name or Path(target).stem, target, p, c, walk, start, periodic, tuple(fams))
+
+
+# ----------------------------------------------------------------------------- resolve
+
+Subject = LoopSubject | RRRSSubject
+
+
+def resolve(catalog: Catalog, target: str, seed: int = 0) -> Subject:
+    """What ``target`` names: an RRRS params file, or the id of a bonding, group or example.
+
+    Raises
+    ------
+    InputError
+        For an unreadable or malformed params file.
+    DomainError
+        For an id that names nothing exportable (with the closest ids), or an RRRS linkage that
+        cannot be assembled.
+    """
+    if is_params_file(target):
+        return _rrrs_subject(catalog, target)
+    try:
+        job = select_jobs(catalog, [target])[0]
+    except DomainError:
+        found = find(catalog, target)  # raises with the closest ids when nothing matches
+        raise DomainError(
+            f"{one_line(target, 60)!r} is a {found.kind.replace('_', ' ')} entry, not a bonding, "
+            "structural group (sg-N) or example (ex-9.N)"
+        ) from None
+    style_u, style_a = catalog.style("unicode"), catalog.style("ascii")
+    if job.bonding is not None:
+        b = job.bonding
+        cert = certify_bonding(b, seed)
+        relation = b.relation.id if b.relation is not None else None
+    else:
+        cert = job.run(seed, 1)
+        relation = job.loop.junction if cert.relation else None
+    return LoopSubject(
+        job.id,
+        job.kind,
+        job.cls,
+        job.loop,
+        job.expected,
+        cert,
+        job.loop.notation(style_u),
+        job.loop.notation(style_a),
+        job.loop.conditions(style_u, "dh"),
+        job.loop.conditions(style_a, "paper"),
+        relation,
+        seed,
+    )
