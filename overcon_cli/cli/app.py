@@ -70,6 +70,7 @@ class OverconGroup(click.Group):
         if sys.stdout is None:  # started with stdout closed
             _say("error: cannot write the output: standard output is closed")
             sys.exit(EXIT_INPUT)
+        _tolerant_streams()
         try:
             rv = super().main(args, prog_name or "overcon", standalone_mode=False, **extra)
             sys.stdout.flush()
@@ -98,6 +99,17 @@ class OverconGroup(click.Group):
 def _say(message: str) -> None:
     with contextlib.suppress(OSError):  # stderr gone too
         click.echo(f"overcon: {one_line(message, 1000)}", err=True)
+
+
+def _tolerant_streams() -> None:
+    """On a stream whose encoding is not UTF-8 (``PYTHONIOENCODING=ascii``, a Latin-1 terminal),
+    write what it cannot encode as ``\\uXXXX`` escapes instead of failing mid-batch."""
+    for stream in (sys.stdout, sys.stderr):
+        encoding = str(getattr(stream, "encoding", "") or "").lower().replace("_", "-")
+        if encoding in ("utf-8", "utf8") or not hasattr(stream, "reconfigure"):
+            continue
+        with contextlib.suppress(ValueError, OSError, AttributeError, TypeError):
+            stream.reconfigure(errors="backslashreplace")
 
 
 def _quiet_stdout() -> None:

@@ -3,11 +3,18 @@
 from __future__ import annotations
 
 import sys
+from typing import TYPE_CHECKING
 
 import click
 
 from overcon_cli.cli.options import BATCH, FAMILY, accepts, common
 from overcon_cli.cli.state import state
+
+if TYPE_CHECKING:
+    from overcon_cli.design.rrrs_check import CheckResult
+
+STDIN = "-"
+PLOT_LIMIT = 50  #: files drawn by ``check-rrrs --plot`` (one figure row each)
 
 __all__ = ["COMMANDS", "check_rrrs", "synth_rrrs"]
 
@@ -52,7 +59,7 @@ def _finite_tol(_: click.Context, __: click.Parameter, value: float) -> float:
     "plot_out",
     type=click.Path(dir_okay=False),
     default=None,
-    help="Plot joint angles and residual per file (needs matplotlib).",
+    help="Plot joint angles and residual per file, at most 50 files (needs matplotlib).",
 )
 @common
 @accepts(*BATCH)
@@ -67,16 +74,20 @@ def check_rrrs(
     """Numeric loop closure of RRRS linkages: mobile or not, motion range, family (Eqs. 7-26).
 
     FILES are params.yaml files, '-' for one document on stdin, or directories with --recursive.
-    Each result is written as soon as it is done; a bad file gets one line on stderr and an error
-    record, and the others are still checked. Exit 0 when every file is mobile, 1 when some file
-    is not mobile, 2 when some file could not be read or an output could not be written, 3 on an
-    internal error.
+    Only regular files of at most 1 MiB are read (a directory, FIFO or device is that input's
+    error). Each result is written as soon as it is done, one record per input in input order;
+    a bad file gets one line on stderr and an error record, and the others are still checked.
+
+    Exit codes: 0 every file is mobile; 1 some file is not mobile; 2 some file could not be read
+    or an output could not be written; 3 internal error; 130 interrupted (Ctrl-C).
     """
-    from overcon_cli.design.rrrs_check import STDIN, check_input, expand_inputs
+    from overcon_cli.design.rrrs_check import CheckResult, check_input, display_path, expand_inputs
     from overcon_cli.output import views
     from overcon_cli.output.render import progress
 
     st = state()
+    if files.count(STDIN) > 1:
+        raise click.UsageError("'-' (stdin) can be given once")
     cat = st.catalog()
     if plot_out:
         from overcon_cli.output.export import require_matplotlib
@@ -84,29 +95,46 @@ def check_rrrs(
         require_matplotlib()
     trace = views.TraceFile(table_out) if table_out else None
     plots: list[tuple[str, object]] = []
+    plotted = 0
     writer = views.check_writer(st.fmt, sys.stdout, samples, tol, st.run_info())
     status = {"failed": False, "bad": False, "internal": False}
-    stdin_used = False
     try:
         with progress(None, "checking") as bar:
             for source in expand_inputs(files, recursive):
-                text = None
-                if source == STDIN:
-                    if stdin_used:
-                        raise click.UsageError("'-' (stdin) can be given once")
-                    stdin_used, text = True, sys.stdin.read(1 << 20)
-                r = check_input(cat, source, samples, tol, text)
+                if source != STDIN:
+                    r = check_input(cat, source, samples, tol)
+                else:
+                    data = _read_stdin()
+                    r = (
+                        check_input(cat, source, samples, tol, data)
+                        if data is not None
+                        else CheckResult(STDIN, error="<stdin>: cannot read standard input")
+                    )
                 if r.error:
                     status["internal" if r.internal else "bad"] = True
                     st.info(f"error: {r.error}", always=True)
                 elif not r.mobile:
                     status["failed"] = True
-                views.add_check(writer, r)
-                if trace is not None and r.closure is not None and not trace.write(r.file, r.closure):
+                try:
+                    views.add_check(writer, r)
+                except (OSError, KeyboardInterrupt):
+                    raise
+                except Exception as exc:  # a bug in rendering one record: keep the batch
+                    r = _unwritable(r, exc)
+                    status["internal"] = True
+                    st.info(f"error: {r.error}", always=True)
+                    views.add_check(writer, r)
+                if (
+                    trace is not None
+                    and r.closure is not None
+                    and not trace.write(display_path(r.file), r.closure)
+                ):
                     st.info(f"error: {trace.error}", always=True)
                     status["bad"] = True
                 if plot_out and r.closure is not None:
-                    plots.append((r.file, views.small_trace(r.closure)))
+                    plotted += 1
+                    if plotted <= PLOT_LIMIT:  # one figure row per file: keep it (and memory) bounded
+                        plots.append((display_path(r.file), views.small_trace(r.closure)))
                 bar.advance()
     finally:
         writer.close()
@@ -116,6 +144,8 @@ def check_rrrs(
         from overcon_cli.model.errors import OverconError
         from overcon_cli.output.plots import plot_rrrs
 
+        if plotted > PLOT_LIMIT:
+            st.info(f"{plot_out}: the plot shows the first {PLOT_LIMIT} of the {plotted} files checked")
         try:
             plot_rrrs(plots, plot_out, title="RRRS loop closure")
         except (OverconError, OSError, ValueError) as exc:
@@ -128,6 +158,35 @@ def check_rrrs(
         ctx.exit(2)
     if status["failed"]:
         ctx.exit(1)
+
+
+def _read_stdin() -> bytes | None:
+    """Standard input as bytes, at most 1 MiB + 1 (``None`` when it cannot be read)."""
+    from overcon_cli.data.safe_yaml import MAX_BYTES
+
+    try:
+        stream = getattr(sys.stdin, "buffer", None)
+        if stream is not None:
+            data: bytes = stream.read(MAX_BYTES + 1)
+            return data
+        text = sys.stdin.read(MAX_BYTES + 1) if sys.stdin is not None else ""
+        return text.encode("utf-8", "surrogateescape")
+    except (OSError, ValueError, UnicodeError):
+        return None
+
+
+def _unwritable(r: CheckResult, exc: Exception) -> CheckResult:
+    """The error record that replaces a result whose record could not be rendered."""
+    from dataclasses import replace
+
+    from overcon_cli.model.errors import one_line
+
+    why = (
+        f"{one_line(r.file, 160)}: internal error writing the result ({type(exc).__name__}); please report it"
+    )
+    return replace(
+        r, params=None, closure=None, families=(), table2_rows=(), error=one_line(why, 1000), internal=True
+    )
 
 
 def _setting(_: click.Context, __: click.Parameter, values: tuple[str, ...]) -> dict[str, tuple[float, str]]:

@@ -16,7 +16,7 @@ import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from overcon_cli.model.errors import OverconError, one_line
+from overcon_cli.model.errors import OverconError, short_repr
 
 __all__ = ["Fields", "type_name"]
 
@@ -60,7 +60,7 @@ class Fields:
             raise self.fail(key, "missing required key")
         v = self.data[key]
         if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise self.fail(key, f"must be a number, got {one_line(repr(v), 40)}")
+            raise self.fail(key, f"must be a number, got {short_repr(v, 40)}")
         try:
             x = float(v)
         except OverflowError:

@@ -2,9 +2,13 @@
 
 Keys as in the paper (Fig. 2, Eq. 8), all required: ``a13 a24 a35 a46 a57 a68`` (lengths;
 ``a24 a46 a68`` >= 0, the offsets signed), ``alpha24 alpha46`` (twists), ``xc yc zc`` (the S
-centre); optional ``name`` and ``angles: deg|rad`` (default deg). Every number must be finite,
-lengths and coordinates at most :data:`MAX_LENGTH` in magnitude with a link scale of at least
-:data:`MIN_SCALE`, angles at most :data:`MAX_ANGLE_DEG` degrees. Files are read by
+centre); optional ``name`` (at most :data:`MAX_NAME` characters; ``null`` or absent: no name)
+and ``angles: deg|rad`` (default deg). Every number must be finite, lengths and coordinates at
+most :data:`MAX_LENGTH` in magnitude with a link scale of at least :data:`MIN_SCALE`, angles at
+most :data:`MAX_ANGLE_DEG` degrees. Relative to the link scale (which every length but ``a13``
+and the centre height ``zc`` is bounded by), ``a13`` and ``zc`` may be at most
+:data:`MAX_OFFSET_RATIO` times it: beyond that the hinge-1 offset they share swamps the
+geometry in rounding (shift them together instead). Files are read by
 :mod:`overcon_cli.data.safe_yaml` (regular files of at most 1 MiB, no aliases, no duplicate keys).
 
 >>> params_from_mapping({"a13": 0}, "p.yaml")
@@ -29,6 +33,8 @@ from overcon_cli.model.errors import InputError, short_repr
 __all__ = [
     "MAX_ANGLE_DEG",
     "MAX_LENGTH",
+    "MAX_NAME",
+    "MAX_OFFSET_RATIO",
     "MIN_SCALE",
     "OPTIONAL",
     "load_params",
@@ -41,6 +47,7 @@ MAX_LENGTH = 1e100
 MIN_SCALE = 1e-100
 MAX_ANGLE_DEG = 1e6
 MAX_NAME = 200
+MAX_OFFSET_RATIO = 1e6
 
 
 def params_from_mapping(data: Any, file: str = "<params>") -> RRRSParams:
@@ -72,7 +79,9 @@ def params_from_mapping(data: Any, file: str = "<params>") -> RRRSParams:
             raise InputError(file, key, f"angle must be at most {limit:g} {unit} in magnitude")
         if unit == "deg":
             values[key] = math.radians(values[key])
-    name = data.get("name", "")
+    name = data.get("name")
+    if name is None:
+        name = ""
     if isinstance(name, bool) or not isinstance(name, (str, int, float)):
         raise InputError(file, "name", f"must be a string, got {short_repr(name)}")
     name = str(name)
@@ -81,6 +90,14 @@ def params_from_mapping(data: Any, file: str = "<params>") -> RRRSParams:
     p = RRRSParams(**values, name=name)
     if p.scale < MIN_SCALE:
         raise InputError(file, None, f"the link scale {p.scale:g} is below {MIN_SCALE:g} (every length ~0)")
+    for key in ("a13", "zc"):
+        if abs(values[key]) > MAX_OFFSET_RATIO * p.scale:
+            raise InputError(
+                file,
+                key,
+                f"{values[key]:g} is more than {MAX_OFFSET_RATIO:g} times the link scale {p.scale:g} "
+                "(shift a13 and zc together by the same amount)",
+            )
     return p
 
 

@@ -35,11 +35,14 @@ __all__ = [
     "CheckResult",
     "check_input",
     "check_params",
+    "display_path",
     "expand_inputs",
+    "finite_data",
     "holds",
     "member_of",
     "printed_rows",
     "synthesize",
+    "unit_scaled",
 ]
 
 STDIN = "-"
@@ -165,6 +168,7 @@ class CheckResult:
     table2_rows: tuple[str, ...] = ()
     error: str | None = None
     internal: bool = False
+    coefficients: Mapping[str, float | None] | None = None
 
     @property
     def mobile(self) -> bool:
@@ -172,11 +176,16 @@ class CheckResult:
         return self.closure is not None and self.closure.mobile
 
     def to_record(self) -> dict[str, Any]:
-        """Plain-data form: the same keys whether the check succeeded or failed."""
+        """Plain-data form: the same keys whether the check succeeded or failed.
+
+        Every float is finite (a value that overflows is ``None``) and every string is valid
+        Unicode (undecodable bytes of a file name are shown as ``\\xNN``), so the record can
+        always be written as JSON.
+        """
         c, p = self.closure, self.params
         rec: dict[str, Any] = dict.fromkeys(_RECORD_KEYS)
         rec.update(
-            file=self.file,
+            file=display_path(self.file),
             mobile=self.mobile,
             motion=[],
             branches=[],
@@ -190,9 +199,8 @@ class CheckResult:
             error=self.error,
         )
         if p is not None:
-            rec.update(
-                name=p.name, params=p.to_mapping("deg"), scale=p.scale, coefficients=rrrs.coefficients(p)
-            )
+            coeffs = self.coefficients if self.coefficients is not None else _coefficients(p)
+            rec.update(name=p.name, params=p.to_mapping("deg"), scale=p.scale, coefficients=dict(coeffs))
         if c is not None:
             d = c.to_dict()
             d.pop("name", None)
@@ -204,7 +212,57 @@ class CheckResult:
                 families=list(self.families),
                 table2_rows=list(self.table2_rows),
             )
-        return rec
+        out: dict[str, Any] = finite_data(rec)
+        return out
+
+
+def display_path(path: str) -> str:
+    """``path`` as valid Unicode: bytes that are not UTF-8 (kept by the file system decoding as
+    lone surrogates) become ``\\xNN``; anything else is unchanged.
+
+    >>> display_path("ok.yaml"), display_path(os.fsdecode(b"bad\\xff.yaml"))
+    ('ok.yaml', 'bad\\\\xff.yaml')
+    """
+    try:
+        path.encode("utf-8")
+        return path
+    except UnicodeEncodeError:
+        pass
+    try:
+        return path.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
+    except UnicodeEncodeError:  # a surrogate that does not stand for a byte
+        return path.encode("utf-8", "backslashreplace").decode("utf-8")
+
+
+def finite_data(value: Any) -> Any:
+    """A copy of plain data with every non-finite float (and numpy float) replaced by ``None``.
+
+    >>> finite_data({"a": [1.0, float("nan")], "b": float("inf"), "c": "x"})
+    {'a': [1.0, None], 'b': None, 'c': 'x'}
+    """
+    if isinstance(value, dict):
+        return {k: finite_data(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [finite_data(v) for v in value]
+    if isinstance(value, (float, np.floating)):
+        x = float(value)
+        return x if math.isfinite(x) else None
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.bool_):
+        return bool(value)
+    return value
+
+
+def _coefficients(p: rrrs.RRRSParams) -> dict[str, float | None]:
+    """The coefficients A..E of Eq. (24), ``None`` for one that overflows or cannot be computed."""
+    try:
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            raw = rrrs.coefficients(p)
+    except (ArithmeticError, ValueError):
+        return dict.fromkeys("ABCDE")
+    return {k: (float(v) if math.isfinite(v) else None) for k, v in raw.items()}
 
 
 _RECORD_KEYS = (
@@ -235,40 +293,90 @@ _RECORD_KEYS = (
 )
 
 
+RESCALE_BEYOND = 2.0**32  #: link scales outside [1/RESCALE_BEYOND, RESCALE_BEYOND] are rescaled
+
+
+def unit_scaled(p: rrrs.RRRSParams) -> rrrs.RRRSParams:
+    """``p`` itself, or, when its link scale is beyond :data:`RESCALE_BEYOND` either way, the same
+    linkage scaled by an exact power of two to a link scale in [0.5, 1).
+
+    The closure, the verdict and the family conditions are scale-free, and multiplying by a
+    power of two is exact in floating point, so nothing changes except that products of
+    lengths (up to the fourth power in Eq. 24) no longer overflow or underflow.
+
+    >>> from overcon_cli.kinematics.rrrs import RRRSParams
+    >>> q = unit_scaled(RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5).scaled(1e90))
+    >>> 0.5 <= q.scale < 1.0
+    True
+    """
+    s = p.scale
+    if 1.0 / RESCALE_BEYOND <= s <= RESCALE_BEYOND:
+        return p
+    return p.scaled(math.ldexp(1.0, -math.frexp(s)[1]))
+
+
 def check_params(
     catalog: Catalog, p: rrrs.RRRSParams, file: str, samples: int = 3600, tol: float = 1e-9
 ) -> CheckResult:
-    """Solve the closure of ``p`` and name its families when it moves."""
+    """Solve the closure of ``p`` and name its families when it moves (at a link scale near 1
+    when ``p``'s is extreme, see :func:`unit_scaled`; the record keeps ``p``'s own numbers)."""
+    q = unit_scaled(p)
     with np.errstate(all="ignore"), warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        c = rrrs.solve(p, samples=samples, tol=tol)
-        fams = member_of(catalog, p) if c.mobile else ()
-        rows = printed_rows(catalog, p)
-    return CheckResult(file, p, c, fams, rows)
+        c = rrrs.solve(q, samples=samples, tol=tol)
+        fams = member_of(catalog, q) if c.mobile else ()
+        rows = printed_rows(catalog, q)
+    return CheckResult(file, p, c, fams, rows, coefficients=_coefficients(p))
 
 
 def check_input(
-    catalog: Catalog, source: str, samples: int = 3600, tol: float = rrrs.DEFAULT_TOL, text: str | None = None
+    catalog: Catalog,
+    source: str,
+    samples: int = 3600,
+    tol: float = rrrs.DEFAULT_TOL,
+    text: str | bytes | None = None,
 ) -> CheckResult:
     """Read and check one input (a file, or ``text`` read from stdin); never raises.
 
     A bad input gives a result carrying its one-line error; a failure of the computation is an
     error of that input too, marked ``internal`` when it is not a numeric limit of the data.
+    ``text`` given as bytes is held to the rules of a file (size limit, strict UTF-8, no NUL).
+    Only ``KeyboardInterrupt`` and ``SystemExit`` pass through.
     """
+    label = one_line(source, 160) if source != STDIN else "<stdin>"
     try:
         if text is None and os.path.isdir(source):
             why = "not a regular file (a directory; use --recursive to check the YAML files in it)"
             return CheckResult(source, error=str(InputError(source, None, why)))
+        if isinstance(text, bytes):
+            text = _stdin_text(text)
         p = parse_params(text, "<stdin>") if text is not None else load_params(source)
         return check_params(catalog, p, source, samples, tol)
     except OverconError as exc:
-        return CheckResult(source, error=str(exc))
+        return CheckResult(source, error=one_line(str(exc), 1000))
     except (ArithmeticError, MemoryError, RecursionError) as exc:
-        why = one_line(f"{source}: cannot compute ({type(exc).__name__}: {exc})")
+        why = one_line(f"{label}: cannot compute ({type(exc).__name__}: {_exc_text(exc)})", 1000)
         return CheckResult(source, error=why)
     except Exception as exc:  # a bug: report it for this input, keep the batch going
-        why = one_line(f"{source}: internal error ({type(exc).__name__}: {exc}); please report it")
-        return CheckResult(source, error=why, internal=True)
+        why = f"{label}: internal error ({type(exc).__name__}: {_exc_text(exc)}); please report it"
+        return CheckResult(source, error=one_line(why, 1000), internal=True)
+
+
+def _exc_text(exc: BaseException) -> str:
+    """A bounded description of an exception (its ``str`` could be huge or fail)."""
+    try:
+        return one_line(str(exc), 200)
+    except Exception:
+        return "?"
+
+
+def _stdin_text(data: bytes) -> str:
+    """Standard input under the rules of a file: at most 1 MiB, strict UTF-8, no NUL."""
+    from overcon_cli.data.safe_yaml import MAX_BYTES, decode_utf8
+
+    if len(data) > MAX_BYTES:
+        raise InputError("<stdin>", None, f"input too large (more than {MAX_BYTES >> 20} MiB)")
+    return decode_utf8(data, "<stdin>")
 
 
 def expand_inputs(args: Sequence[str], recursive: bool) -> Iterator[str]:

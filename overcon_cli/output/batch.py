@@ -5,6 +5,14 @@ memory does not grow with the batch; the formats that need the whole batch (tabl
 LaTeX, JUnit XML) keep only one small row per result. :meth:`BatchWriter.close` always leaves
 a well-formed document, also after an interruption.
 
+User text never reaches the output raw: in table, CSV, Markdown, LaTeX, JUnit and GitHub
+output every control character of a cell (newline, carriage return, ESC, ...) is shown as an
+escape (``\\n``, ``\\x1b``), so each row stays one line and no terminal sequence is sent; a
+record that JSON cannot hold as it is (a non-finite float, a lone surrogate) is written with
+those values replaced (``null``, ``\\udcff``) rather than lost. In JSON and JSON Lines, DEL, the
+C1 controls and the Unicode line separators are written as ``\\uXXXX`` escapes, so that only
+``\\n`` ends a line.
+
 >>> import io
 >>> from overcon_cli.output.report import Column
 >>> out = io.StringIO()
@@ -18,15 +26,19 @@ a well-formed document, also after an interruption.
 from __future__ import annotations
 
 import csv
+import json
+import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import IO, Any
 from xml.etree import ElementTree as ET
 
+from overcon_cli.model.errors import escape_for_line, short_repr
 from overcon_cli.output.formats import dumps_json, write_report
 from overcon_cli.output.report import Column, Report, Table
 
-__all__ = ["BATCH_FORMATS", "BatchWriter", "Case", "github_escape"]
+__all__ = ["BATCH_FORMATS", "BatchWriter", "Case", "github_escape", "safe_cells", "safe_text"]
 
 BATCH_FORMATS = ("table", "json", "jsonl", "csv", "markdown", "latex", "junit", "github")
 
@@ -80,16 +92,17 @@ class BatchWriter:
         if self.run is not None:
             record = {**record, "run": self.run}
         if self.fmt == "json":
-            self.out.write(("[\n" if self.count == 0 else ",\n") + _indent(dumps_json(record)))
+            text = _json_text(record, 2, self.out)
+            self.out.write(("[\n" if self.count == 0 else ",\n") + _indent(text))
         elif self.fmt == "jsonl":
-            self.out.write(dumps_json(record, indent=None) + "\n")
+            self.out.write(_json_text(record, None, self.out) + "\n")
         elif self._csv is not None:
-            self._csv.writerow(Table("", self.columns, [row]).cells()[0])
+            self._csv.writerow(Table("", self.columns, [safe_cells(row)]).cells()[0])
         elif self.fmt == "github":
-            self._annotate(case)
+            self._annotate(_safe_case(case))
         else:
-            self.rows.append(list(row))
-            self.cases.append(case)
+            self.rows.append(safe_cells(row))
+            self.cases.append(_safe_case(case))
         self.count += 1
         self.out.flush()
 
@@ -143,6 +156,76 @@ class BatchWriter:
                 el.text = _xml_safe(c.message)
         ET.indent(suites)
         return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(suites, encoding="unicode") + "\n"
+
+
+def safe_text(text: str) -> str:
+    """``text`` with every control character escaped (``\\n``, ``\\r``, ``\\t``, ``\\x1b``,
+    ``\\u202e``, a lone surrogate as ``\\udcff``), never truncated; printable text is unchanged.
+
+    >>> safe_text("a\\x1b[31mb\\nc"), safe_text("[red]x \\u540d")
+    ('a\\\\x1b[31mb\\\\nc', '[red]x \\u540d')
+    """
+    if text.isprintable():
+        return text
+    return escape_for_line(text, 10 * len(text) + 1)
+
+
+def safe_cells(row: Sequence[Any]) -> list[Any]:
+    """A row whose strings are :func:`safe_text` (other values unchanged)."""
+    return [safe_text(x) if isinstance(x, str) else x for x in row]
+
+
+def _safe_case(case: Case) -> Case:
+    return Case(
+        safe_text(case.name),
+        case.status,
+        safe_text(case.message),
+        None if case.file is None else safe_text(case.file),
+    )
+
+
+def _json_text(record: dict[str, Any], indent: int | None, out: IO[str] | None = None) -> str:
+    """JSON of one record; a value JSON cannot hold is replaced (never a lost batch), and the
+    text is ASCII (``\\uXXXX`` escapes) when ``out``'s encoding cannot hold it."""
+    try:
+        text = dumps_json(record, indent=indent)
+    except (ValueError, TypeError):
+        record = _plain(record)
+        text = dumps_json(record, indent=indent)
+    if _JSON_BREAKS.search(text):  # only inside strings: the escape is the same JSON value
+        text = _JSON_BREAKS.sub(lambda m: f"\\u{ord(m.group()):04x}", text)
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:  # a lone surrogate
+        text = text.encode("utf-8", "backslashreplace").decode("utf-8")
+    encoding = getattr(out, "encoding", None)
+    if isinstance(encoding, str) and not text.isascii():
+        try:
+            text.encode(encoding)
+        except (UnicodeEncodeError, LookupError):  # e.g. PYTHONIOENCODING=ascii
+            text = json.dumps(json.loads(text), indent=indent, ensure_ascii=True)
+    return text
+
+
+# characters JSON may hold raw that break lines for some readers (str.splitlines, JavaScript)
+_JSON_BREAKS = re.compile("[\x7f-\x9f\u2028\u2029]")
+
+
+def _plain(value: Any) -> Any:
+    """JSON-ready data: non-finite floats become ``None``, unknown objects their (bounded) text."""
+    if isinstance(value, dict):
+        return {safe_text(str(k)): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, bool) or value is None or isinstance(value, (int, str)):
+        return value
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    try:
+        x = float(value)
+    except (TypeError, ValueError, OverflowError):
+        return short_repr(value, 200)
+    return x if math.isfinite(x) else None
 
 
 def _indent(text: str) -> str:
