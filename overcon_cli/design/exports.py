@@ -6,8 +6,11 @@
   witness geometry (:func:`~overcon_cli.design.catalogue.certify_loop` with the seed) and closed
   configurations along its motion, followed by continuation from the witness.
 * A ``params.yaml`` file gives an :class:`RRRSSubject`: the linkage of Fig. 2 with its hinge axes
-  and ball centre at a closed configuration (on the first moving branch, or at an assembly of a
-  rigid linkage) and closed configurations along its motion.
+  and ball centre at a closed configuration and closed configurations along its motion. The
+  configuration is the first closed sample of the first moving branch when it turns fully, else
+  the middle of its closed run (so that the input can move both ways); a linkage that closes only
+  at isolated inputs (rigid) gives its first assembly; an unassemblable one is refused with a
+  :class:`~overcon_cli.model.errors.DomainError`.
 
 Geometry of an RRRS linkage (Fig. 2): hinge 1 is the z axis (``e2``) of the ground frame, hinge 2
 passes through ``a13 e2 + a24 e3`` with direction ``e4``, hinge 3 through
@@ -175,6 +178,19 @@ def loop_motion(
     return best
 
 
+def _there_and_back(frames: int, length: int) -> list[int]:
+    """``frames`` indices into a path of ``length`` points: out to its end and back, evenly.
+
+    >>> _there_and_back(6, 4)
+    [0, 1, 2, 3, 2, 1]
+    """
+    out = []
+    for i in range(frames):
+        t = 2.0 * i / frames
+        out.append(round((t if t <= 1.0 else 2.0 - t) * (length - 1)))
+    return out
+
+
 @dataclass(frozen=True)
 class LoopSubject:
     """A bonding, structural group or example with its certification and witness geometry."""
@@ -297,12 +313,10 @@ class LoopSubject:
         pts, dirs = self.geometry()
         g = ground if ground is not None else self.default_ground()
         motors = self.motors(self.n, g) if g is not None else None
-        half = max(1, frames // 2)
-        path = loop_motion(pts, dirs, 2 * half, motors)
+        path = loop_motion(pts, dirs, max(2, frames), motors)
         if len(path) < 2:
             raise DomainError(f"{self.id}: the motion could not be followed from the witness")
-        pick = [path[round(i * (len(path) - 1) / half)] for i in range(half + 1)]
-        return pick + pick[-2:0:-1]
+        return [path[i] for i in _there_and_back(max(2, frames), len(path))]
 
     def frames(self, frames: int, ground: int | None = None) -> list[tuple[Array, Array]]:
         """The axes (points, directions) at :meth:`configurations`, in the ground link's frame."""
@@ -400,9 +414,7 @@ class RRRSSubject:
         if self.periodic:
             idx = [(self.start + round(i * k / frames)) % k for i in range(frames)]
         else:
-            half = max(1, frames // 2)
-            there = [round(i * (k - 1) / half) for i in range(half + 1)]
-            idx = there + there[-2:0:-1]
+            idx = _there_and_back(frames, k)
         return [rrrs_axes(self.params, *map(float, self.walk[i])) for i in idx]
 
     def graph(self) -> nx.Graph:

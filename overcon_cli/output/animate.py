@@ -43,6 +43,8 @@ LEG_COLOURS = ("#2b6cb0", "#2f855a")
 MOTOR_COLOUR = "#c53030"
 AXIS_COLOUR = "#718096"
 BALL_COLOUR = "#805ad5"
+COMMON_COLOUR = "#6b46c1"
+STILL_DPI = 130
 SUFFIXES = (".gif", ".html", ".mp4")
 # to_jshtml links Font Awesome from a CDN for its button icons; replaced by unicode glyphs so the
 # page needs no network
@@ -153,6 +155,10 @@ class _Scene:
             ax3.text(0, 0, 0, str(j + 1), fontsize=9, color="#1a202c") if labels else None for j in range(n)
         ]
         self.ball = ball
+        self.common = _common_points(given[0], size, ball) if given is not None else []
+        self.centres: Any = ax.plot(
+            [], [], [], "x", ms=9, mew=2.2, color=COMMON_COLOUR, zorder=8, label="common point"
+        )[0]
 
     def update(self, k: int) -> list[Any]:
         s, d = self.sites[k], self.dirs[k]
@@ -183,7 +189,10 @@ class _Scene:
         self.pins.set_data_3d(s[hinge, 0], s[hinge, 1], s[hinge, 2])
         m = self.motors
         self.motor_pins.set_data_3d(s[m, 0], s[m, 1], s[m, 2])
-        return [*self.links, *self.axes, self.pins, self.motor_pins]
+        if self.common and self.given is not None:
+            c = np.array([self.given[k][idx[0]] for idx in self.common])
+            self.centres.set_data_3d(c[:, 0], c[:, 1], c[:, 2])
+        return [*self.links, *self.axes, self.pins, self.motor_pins, self.centres]
 
 
 def _figure(
@@ -215,6 +224,24 @@ def _figure(
     return fig, ax
 
 
+def _common_points(points: FArray, size: float, ball: set[int]) -> list[list[int]]:
+    """Groups (0-based) of two or more hinges whose given points coincide (an S block, a triad)."""
+    out: list[list[int]] = []
+    seen: set[int] = set()
+    for i in range(len(points)):
+        if i in seen or i + 1 in ball:
+            continue
+        same = [
+            j
+            for j in range(len(points))
+            if j + 1 not in ball and np.linalg.norm(points[j] - points[i]) < 1e-6 * size
+        ]
+        if len(same) >= 2:
+            out.append(same)
+            seen.update(same)
+    return out
+
+
 def _leg_links(n: int, ee: int | None, ground: int | None) -> dict[int, int]:
     """Links strictly between the ground and the ee link: 0 forward (leg 1), 1 backward (leg 2)."""
     if ee is None or ground is None or ee == ground:
@@ -224,7 +251,9 @@ def _leg_links(n: int, ee: int | None, ground: int | None) -> dict[int, int]:
     return out
 
 
-def _legend(ax: Axes, ee: bool, ground: bool, ball: bool, legs: bool = False, motor: str = "") -> None:
+def _legend(
+    ax: Axes, ee: bool, ground: bool, ball: bool, legs: bool = False, motor: str = "", common: bool = False
+) -> None:
     from matplotlib.lines import Line2D
 
     h = [Line2D([], [], color=LINK_COLOUR, lw=2.6, label="link")]
@@ -244,6 +273,8 @@ def _legend(ax: Axes, ee: bool, ground: bool, ball: bool, legs: bool = False, mo
         h.append(
             Line2D([], [], marker="o", ls="", ms=10, color=BALL_COLOUR, mec="k", label="spherical joint")
         )
+    if common:
+        h.append(Line2D([], [], marker="x", ls="", ms=8, mew=2, color=COMMON_COLOUR, label="axes meet here"))
     ax.legend(handles=h, loc="upper left", fontsize=8, frameon=False)
 
 
@@ -296,7 +327,15 @@ def _loop_scene(
     motors = (ground_link % n + 1, ground_link) if ground_link is not None else ()
     scene = _Scene(ax, sites, list(dirs), size, ee_link, ground_link, set(), labels, given, motors)
     legs = bool(_leg_links(n, ee_link, ground_link))
-    _legend(ax, ee_link is not None, ground_link is not None, False, legs, "motor joint" if motors else "")
+    _legend(
+        ax,
+        ee_link is not None,
+        ground_link is not None,
+        False,
+        legs,
+        "motor joint" if motors else "",
+        bool(scene.common),
+    )
     return fig, scene
 
 
@@ -359,7 +398,7 @@ def draw_frame(
     scene.update(index)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=100)
+    fig.savefig(path, dpi=STILL_DPI)
     plt.close(fig)
     return path
 
@@ -402,14 +441,14 @@ def animate_rrrs(
         fig, ax = _figure(sites, [d.copy() for d in dirs], size, title, elev, azim)
         given = [np.asarray(f[0], dtype=float) for f in lf]
         scene = _Scene(ax, sites, list(dirs), size, None, 4, {4}, True, given, (1,))
-        _legend(ax, False, True, True, motor="input hinge 1 (motor)")
+        _legend(ax, False, True, True, motor="input hinge 1 (motor)", common=bool(scene.common))
         return fig, scene
 
     if still is not None:
         fig, scene = build()
         scene.update(still_index)
         Path(still).parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(still, dpi=100)
+        fig.savefig(still, dpi=STILL_DPI)
         plt.close(fig)
     fig, scene = build()
     return _save(fig, scene, len(lf), Path(path), fps, title)

@@ -217,3 +217,22 @@ def test_help_stays_light() -> None:
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_rrrs_with_a_limited_range_is_exported_mid_range(cat, tmp_path: Path) -> None:
+    # Bennett-spherical placement that closes only for alpha13 in about -93.4 .. -74.6 deg
+    p = RRRSParams(
+        0.3, 0.0, 0.0, 0.0, 0.8227666875830844, 0.4076605890282021, np.radians(125.09721625934066),
+        np.radians(29.044058776219728), -0.8603502461482425, -0.09082827248544503, 0.607700921209589,
+        name="limited",
+    )  # fmt: skip
+    f = tmp_path / "limited.yaml"
+    f.write_text(yaml.safe_dump(p.to_mapping()))
+    s = resolve(cat, str(f))
+    ((lo, hi),) = s.closure.motion
+    assert s.closure.verdict == "mobile" and not s.periodic and hi - lo < 20
+    a13 = np.degrees(s.configuration()[0])
+    assert lo + 5 < a13 < hi - 5 and s.residual() < 1e-12  # room to move both ways
+    frames = s.frames(8)  # there and back over the whole range
+    seen = [np.degrees(np.arctan2(hd[1][0], -hd[1][1])) for _, hd, _ in frames]  # e4 turns with alpha13
+    assert len(frames) == 8 and abs(min(seen) - lo) < 1 and abs(max(seen) - hi) < 1

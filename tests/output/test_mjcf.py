@@ -12,8 +12,9 @@ equality rows, both relative to the model size, every 5 ms) and the tracking err
 step) are measured.
 
 RRRS: a mobile linkage of the catalog's new-asymmetric family follows with hinge 2 turning as the
-closed-form closure says; the rigid linkage RRRSParams(0.2, 1.0, 0.3, 1.1, 0.5, 1.4, 0.6, 1.0,
-1.0, 0.4, 0.7), exported at one of its isolated assemblies, cannot follow with the loop closed.
+closed-form closure says; the rigid linkages RRRSParams(0.2, 1.0, 0.3, 1.1, 0.5, 1.4, 0.6, 1.0,
+1.0, 0.4, 0.7) and examples/rigid.yaml, exported at one of their isolated assemblies, cannot
+follow with the loop closed.
 
 A few structural tests on mock geometry (``mockgeo``) check the model itself: qpos0 is the given
 configuration for both closures, the actuators, options and masses, bad input.
@@ -22,6 +23,7 @@ configuration for both closures, the actuators, options and masses, bad input.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -64,6 +66,7 @@ BONDINGS = [
     ("sg4-M5-P4P6-e2", 7),
 ]
 RIGID = RRRSParams(0.2, 1.0, 0.3, 1.1, 0.5, 1.4, 0.6, 1.0, 1.0, 0.4, 0.7, name="rigid")
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_the_table_covers_every_angular_group_and_mobility() -> None:
@@ -144,8 +147,11 @@ def test_mobile_rrrs_follows(cat, tmp_path) -> None:
     np.testing.assert_allclose(r.hinges_at_holds[2], _alpha35_change(s, r.q_at_holds), atol=0.01)
 
 
-def test_rigid_rrrs_cannot_follow_closed(cat, tmp_path) -> None:
-    s = _rrrs(tmp_path, RIGID, cat)
+@pytest.mark.parametrize("which", ["generic", "examples/rigid.yaml"])
+def test_rigid_rrrs_cannot_follow_closed(cat, tmp_path, which: str) -> None:
+    # examples/rigid.yaml is mobile.yaml rounded to two decimals: nearly mobile, the hard case
+    s = _rrrs(tmp_path, RIGID, cat) if which == "generic" else resolve(cat, str(ROOT / which))
+    assert isinstance(s, RRRSSubject)
     assert s.closure.verdict == "rigid" and not s.moving
     a13 = np.degrees(s.configuration()[0])
     assert min(abs(a13 - a[0]) for a in s.closure.assemblies) < 1e-9  # exported at an assembly
@@ -183,7 +189,7 @@ def test_weld_closure_variant_holds(cat) -> None:
     s = resolve(cat, "sg1-M3-S3S5-e1")
     pts, dirs = s.geometry()
     xml = loop_to_mjcf(pts, dirs, 5, s.ee_link, "weld", closure="weld")
-    r = drive(xml, check_every=CHECK_EVERY)
+    r = drive(xml, ramp=1.5, hold=0.25, check_every=CHECK_EVERY)
     assert r.max_violation <= TOL_CLOSED
     assert r.hold_track <= TOL_HOLD
     assert r.max_track <= TOL_TRACK

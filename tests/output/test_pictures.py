@@ -105,17 +105,14 @@ def _trace(seed: int, frac: float) -> Trace:
     return Trace(x, (br, BranchTrace(-br.alpha35, np.cos(x), res, closed)), 1e-9)
 
 
-def test_plots_single_grid_per_file(tmp_path: Path) -> None:
-    one = plot_rrrs([("a.yaml", _trace(0, 0.6))], tmp_path / "one.png")
-    _not_blank(one[0])
-    grid = plot_rrrs(
-        [(f"f{i}.yaml", _trace(i, f)) for i, f in enumerate((1.0, 0.5, 0.0))], tmp_path / "grid.png"
-    )
-    _not_blank(grid[0])
+def test_plots_per_file_and_small_multiples(tmp_path: Path) -> None:
     many = plot_rrrs(
-        [("a.yaml", _trace(0, 0.6)), ("b.yaml", _trace(1, 0.3))], tmp_path / "p.svg", layout="per-file"
+        [("a.yaml", _trace(0, 0.6)), ("b.yaml", _trace(1, 0.3))], tmp_path / "p.png", layout="per-file"
     )
-    assert [p.name for p in many] == ["p-1-a.svg", "p-2-b.svg"]
+    assert [p.name for p in many] == ["p-1-a.png", "p-2-b.png"]
+    _not_blank(many[0])
+    grid = plot_rrrs([(f"f{i}.yaml", _trace(i, f)) for i, f in enumerate((1.0, 0.0))], tmp_path / "g.svg")
+    assert "<svg" in grid[0].read_text()
     with pytest.raises(ValueError):
         plot_rrrs([], tmp_path / "x.png")
 
