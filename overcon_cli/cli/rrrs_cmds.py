@@ -27,7 +27,7 @@ def _finite_tol(_: click.Context, __: click.Parameter, value: float) -> float:
     return value
 
 
-@click.command("check-rrrs")
+@click.command("check-rrrs", short_help="Loop closure of RRRS linkages: verdict, motion, family.")
 @click.argument("files", nargs=-1, required=True)
 @click.option(
     "-r", "--recursive", is_flag=True, help="Check every *.yaml / *.yml file under a directory argument."
@@ -225,7 +225,7 @@ class _FamilyHelp(click.Command):
                     formatter.write_dl([(k, v) for k, v in f.keys.items()])
 
 
-@click.command("synth-rrrs", cls=_FamilyHelp)
+@click.command("synth-rrrs", cls=_FamilyHelp, short_help="Write a mobile RRRS linkage of a Table 2 family.")
 @click.argument("family", type=FAMILY)
 @click.option(
     "--set",
