@@ -619,8 +619,9 @@ def _build(
                 if closure == "connect"
                 else f"; link {cut} split in two bodies held by a weld"
             )
-            + f"; model size {size:.6g}; qpos0 is the witness configuration "
-            + (f"; {_comment_safe(note)} " if note else "")
+            + f"; model size {size:.6g}; qpos0 is the witness configuration"
+            + (f"; {_comment_safe(note)}" if note else "")
+            + " "
         ),
     )
     ET.indent(mj, space="  ")
