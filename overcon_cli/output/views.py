@@ -409,7 +409,14 @@ def small_trace(c: Any, most: int = 2000) -> Any:
         BranchTrace(b.alpha35[sl].copy(), b.alpha57[sl].copy(), b.residual[sl].copy(), b.closed[sl].copy())
         for b in c.branches
     )
-    return Trace(c.alpha13[sl].copy(), branches, getattr(c, "tol", None))
+    asm = tuple((float(a), float(b), float(g)) for a, b, g in getattr(c, "assemblies", ()))
+    return Trace(
+        c.alpha13[sl].copy(),
+        branches,
+        getattr(c, "tol", None),
+        verdict=str(getattr(c, "verdict", "")),
+        assemblies=asm,
+    )
 
 
 _VERIFY_COLUMNS = [
