@@ -46,3 +46,17 @@ def catalog_copy(tmp_path):
     for name in FILES.values():
         (dst / name).write_text(root.joinpath(name).read_text(encoding="utf-8"), encoding="utf-8")
     return dst
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_cmdline_main(config):
+    """Use both cores when pytest-xdist is installed (the test extra has it) and -n was not given.
+
+    ``-n 0`` or ``-p no:xdist`` runs serially; a worker never spawns workers of its own.
+    """
+    if os.environ.get("PYTEST_XDIST_WORKER") or not config.pluginmanager.hasplugin("xdist"):
+        return
+    wanted = getattr(config.option, "numprocesses", None) is None and not config.option.collectonly
+    if wanted and (os.cpu_count() or 1) >= 2 and not getattr(config.option, "usepdb", False):
+        config.option.numprocesses = min(os.cpu_count() or 1, 4)
+        config.option.dist = "load"

@@ -149,7 +149,8 @@ def check_rrrs(
         try:
             plot_rrrs(plots, plot_out, title="RRRS loop closure")
         except (OverconError, OSError, ValueError) as exc:
-            st.info(f"error: {plot_out}: cannot write the plot: {exc}", always=True)
+            why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+            st.info(f"error: {plot_out}: cannot write the plot: {why}", always=True)
             status["bad"] = True
     ctx = click.get_current_context()
     if status["internal"]:

@@ -287,7 +287,6 @@ def _save(fig: Figure, scene: _Scene, nframes: int, path: Path, fps: int, title:
         plt.close(fig)
         raise RuntimeError("writing .mp4 needs ffmpeg on PATH (not found); write .gif or .html instead")
     anim = animation.FuncAnimation(fig, scene.update, frames=nframes, interval=1000 / fps, blit=False)
-    path.parent.mkdir(parents=True, exist_ok=True)
     try:
         if suffix == ".gif":
             anim.save(str(path), writer=animation.PillowWriter(fps=fps), dpi=80)
@@ -397,7 +396,6 @@ def draw_frame(
     fig, scene = _loop_scene(frames, ee_link, ground_link, title, elev, azim, labels)
     scene.update(index)
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=STILL_DPI)
     plt.close(fig)
     return path
@@ -447,7 +445,6 @@ def animate_rrrs(
     if still is not None:
         fig, scene = build()
         scene.update(still_index)
-        Path(still).parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(still, dpi=STILL_DPI)
         plt.close(fig)
     fig, scene = build()

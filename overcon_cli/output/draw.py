@@ -388,7 +388,6 @@ def draw_architecture(
         bbox_to_anchor=(0.5, 0.02),
         handlelength=2.2,
     )
-    path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.15)
     plt.close(fig)
     return path

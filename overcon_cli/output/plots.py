@@ -246,7 +246,6 @@ def _save(fig: Figure, path: Path) -> Path:
     if path.suffix.lower() not in SUFFIXES:
         plt.close(fig)
         raise ValueError(f"unsupported plot format {path.suffix!r}: use .png, .svg or .pdf")
-    path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path

@@ -201,6 +201,9 @@ def test_mp4_without_ffmpeg(runner, tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("module", "name"), [("matplotlib", "matplotlib"), ("PIL", "pillow")])
 def test_missing_plot_extra(runner, tmp_path: Path, monkeypatch, module: str, name: str) -> None:
+    # import both for real first, so that hiding one does not leave the other half-imported
+    pytest.importorskip("matplotlib.pyplot")
+    pytest.importorskip("PIL.Image")
     monkeypatch.setitem(sys.modules, module, None)
     for cmd, out in (("draw", "a.png"), ("animate", "a.gif")):
         res = runner.invoke(cli, [cmd, ID, "-o", str(tmp_path / out)])
@@ -236,3 +239,23 @@ def test_rrrs_with_a_limited_range_is_exported_mid_range(cat, tmp_path: Path) ->
     frames = s.frames(8)  # there and back over the whole range
     seen = [np.degrees(np.arctan2(hd[1][0], -hd[1][1])) for _, hd, _ in frames]  # e4 turns with alpha13
     assert len(frames) == 8 and abs(min(seen) - lo) < 1 and abs(max(seen) - hi) < 1
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["export", ID, "-o", "{d}/x.graphml"],
+        ["draw", ID, "-o", "{d}/a.png"],
+        ["animate", ID, "--frames", "4", "-o", "{d}/a.gif"],
+        ["check-rrrs", "{mobile}", "--plot", "{d}/p.png"],
+        ["check-rrrs", "{mobile}", "--table", "{d}/t.csv"],
+        ["synth-rrrs", "new-asymmetric", "-o", "{d}/p.yaml"],
+    ],
+)
+def test_no_writer_creates_a_missing_directory(runner, tmp_path, args):
+    pytest.importorskip("matplotlib")
+    missing = tmp_path / "no" / "such"
+    mobile = str(Path(__file__).resolve().parents[2] / "examples" / "mobile.yaml")
+    res = runner.invoke(cli, [a.format(d=missing, mobile=mobile) for a in args])
+    assert res.exit_code == 2 and not (tmp_path / "no").exists()
+    assert len(res.stderr.strip().splitlines()) == 1 and "No such file or directory" in res.stderr

@@ -1,0 +1,81 @@
+"""The RRRS closure's sampling and rounding rules pinned: motion from consecutive certified
+samples, ranges independent of --samples, the rounding floor of far frames, Bounded arithmetic."""
+
+import math
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+from overcon_cli.data.catalog import load_catalog
+from overcon_cli.design import rrrs_check
+from overcon_cli.kinematics.rrrs import U, closure
+from overcon_cli.kinematics.rrrs.algebra import Bounded
+
+CAT = load_catalog()
+FAMILY_IDS = tuple(f.id for f in CAT.rrrs_families)
+
+
+def test_fallback_motion_needs_two_consecutive_closed_samples():
+    """Kills 3a (isolated samples count) and 3b (three needed): closure._runs, the motion taken
+    from certified samples when the algebraic closure set does not certify everywhere."""
+    n = 16
+    theta = closure.sample_grid(n)
+    step = 2 * math.pi / n
+    mask = np.zeros(n, dtype=bool)
+    mask[[2, 5, 6, 9, 10, 11]] = True  # an isolated sample, a pair, a triple
+    arcs = closure._runs(mask, theta)
+    flat = [x for a in arcs for x in (a.start, a.length)]
+    assert flat == pytest.approx([theta[5], step, theta[9], 2 * step])
+    wrap = np.zeros(n, dtype=bool)
+    wrap[[n - 1, 0]] = True  # a pair across +-180 deg
+    assert [x for a in closure._runs(wrap, theta) for x in (a.start, a.length)] == pytest.approx(
+        [theta[-1], step]
+    )
+    lone = np.zeros(n, dtype=bool)
+    lone[7] = True
+    assert closure._runs(lone, theta) == []
+
+
+@pytest.mark.parametrize("fid", FAMILY_IDS)
+def test_joint_ranges_at_the_fewest_samples_match_a_fine_grid(fid):
+    """Kills 3c (CERT_POINTS 62 -> 2): the fixed interior points make the reported hinge ranges
+    nearly independent of --samples (the CLI allows 8). Unmutated: <= 2.9 deg; mutant: >= 28 deg."""
+    p = rrrs_check.synthesize(CAT, fid)
+    ref = closure.solve(p, samples=36000)
+    for n in (8, 9, 12):
+        c = closure.solve(p, samples=n)
+        assert c.verdict == ref.verdict == "mobile"
+        for b, rb in zip(c.branches, ref.branches, strict=True):
+            for k in ("alpha35", "alpha57"):
+                w = b.joint_ranges_deg[k][1] - b.joint_ranges_deg[k][0]
+                wr = rb.joint_ranges_deg[k][1] - rb.joint_ranges_deg[k][0]
+                assert abs(w - wr) <= 5.0, (fid, n, k, w, wr)
+
+
+@pytest.mark.parametrize("fid", FAMILY_IDS)
+def test_far_frame_shift_is_covered_by_the_rounding_floor(fid):
+    """Kills O5: moved 1e6 link scales along hinge 1 a member still certifies, because the
+    residual tolerance is max(tol, 64 u M / scale)."""
+    p = rrrs_check.synthesize(CAT, fid).shifted(1e6 * rrrs_check.synthesize(CAT, fid).scale)
+    c = closure.solve(p, samples=360)
+    assert c.tol_used == pytest.approx(max(c.tol, 64 * U * p.magnitude / p.scale))
+    assert c.tol_used > c.tol
+    assert c.verdict == "mobile", c.reason
+
+
+def test_bounded_arithmetic_covers_its_own_rounding():
+    """Kills O6: Bounded's error bound contains the exact rounding error of +, - and *."""
+    rng = np.random.default_rng(0)
+    rounded = 0
+    for _ in range(500):
+        a, b = (float(x) for x in rng.uniform(-10, 10, 2))
+        for r, exact in (
+            (Bounded(a, 0.0) * Bounded(b, 0.0), Fraction(a) * Fraction(b)),
+            (Bounded(a, 0.0) + Bounded(b, 0.0), Fraction(a) + Fraction(b)),
+            (Bounded(a, 0.0) - Bounded(b, 0.0), Fraction(a) - Fraction(b)),
+        ):
+            err = abs(exact - Fraction(r.v))
+            rounded += err > 0
+            assert err <= Fraction(r.e), (a, b, r)
+    assert rounded > 100  # the check bites: most results are rounded
