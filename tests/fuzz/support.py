@@ -162,6 +162,10 @@ def _hwm_mb(pid: int) -> float:
     return 0.0
 
 
+def _default_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def run_watched(
     argv: list[str | bytes],
     cwd: str | os.PathLike[str] | None = None,
@@ -175,7 +179,17 @@ def run_watched(
 
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         start = time.perf_counter()
-        p = subprocess.Popen(argv, cwd=cwd, env=env, stdin=subprocess.DEVNULL, stdout=out, stderr=err)
+        # a background job (CI, nohup) may ignore SIGINT; the child gets the default back so that
+        # Ctrl-C reaches Python as KeyboardInterrupt
+        p = subprocess.Popen(
+            argv,
+            cwd=cwd,
+            env=env,
+            stdin=subprocess.DEVNULL,
+            stdout=out,
+            stderr=err,
+            preexec_fn=_default_sigint if interrupt_after is not None else None,
+        )
         peak, sent = 0.0, False
         done = threading.Event()
         while p.poll() is None:
