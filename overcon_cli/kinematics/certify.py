@@ -36,7 +36,14 @@ from typing import Any
 import numpy as np
 
 from overcon_cli.kinematics.continuation import PathReport, StepControl, follow_path
-from overcon_cli.kinematics.screws import Array, closure_and_jacobian, rank_and_kernel, twists, unit
+from overcon_cli.kinematics.screws import (
+    Array,
+    closure_and_jacobian,
+    cross,
+    rank_and_kernel,
+    twists,
+    unit,
+)
 from overcon_cli.model.errors import DomainError
 
 __all__ = [
@@ -146,7 +153,7 @@ def moved_axes(points: Array, dirs: Array, th: Array) -> tuple[Array, Array]:
     """
     _, J = closure_and_jacobian(twists(points, dirs), np.asarray(th, dtype=float))
     w, m = J[:3].T, J[3:].T
-    return np.cross(w, m), w
+    return cross(w, m), w
 
 
 def coaxial_pairs(points: Array, dirs: Array) -> set[tuple[int, int]]:
@@ -169,14 +176,13 @@ def coaxial_pairs(points: Array, dirs: Array) -> set[tuple[int, int]]:
     """
     n = len(points)
     size = max(1.0, float(np.ptp(points, axis=0).max()) if n else 1.0)
-    out = set()
-    for i in range(n):
-        for j in range(i + 1, n):
-            if np.linalg.norm(np.cross(dirs[i], dirs[j])) > COAXIAL_TOL:
-                continue
-            if np.linalg.norm(np.cross(points[j] - points[i], dirs[i])) < COAXIAL_TOL * size:
-                out.add((i + 1, j + 1))
-    return out
+    if n < 2:
+        return set()
+    parallel = np.linalg.norm(cross(dirs[:, None, :], dirs[None, :, :]), axis=-1) <= COAXIAL_TOL
+    offset = cross(points[None, :, :] - points[:, None, :], dirs[:, None, :])  # [i, j]: p_j - p_i
+    on_line = np.linalg.norm(offset, axis=-1) < COAXIAL_TOL * size
+    ii, jj = np.nonzero(np.triu(parallel & on_line, k=1))
+    return {(int(i) + 1, int(j) + 1) for i, j in zip(ii, jj, strict=True)}
 
 
 def _start_directions(K: Array, rng: np.random.Generator) -> Array:

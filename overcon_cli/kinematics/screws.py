@@ -17,7 +17,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["RANK_TOL", "closure_and_jacobian", "rank_and_kernel", "screw_rank", "twists", "unit"]
+__all__ = [
+    "RANK_TOL",
+    "closure_and_jacobian",
+    "cross", "rank_and_kernel", "screw_rank", "twists", "unit"]
 
 Array = NDArray[np.float64]
 RANK_TOL = 1e-8
@@ -45,6 +48,34 @@ def unit(v: Array) -> Array:
     return out
 
 
+def cross(a: Array, b: Array) -> Array:
+    """Cross product of 3-vectors along the last axis (``np.cross`` without its axis handling).
+
+    ``np.cross`` spends most of its time moving axes; the continuation calls this thousands of
+    times per loop on arrays of a dozen rows, where the explicit components are several times
+    faster.
+
+    Parameters
+    ----------
+    a, b : (..., 3) arrays
+        Vectors along the last axis; the leading shapes broadcast.
+
+    Returns
+    -------
+    (..., 3) array
+        ``a x b``.
+
+    Examples
+    --------
+    >>> cross(np.array([1.0, 0, 0]), np.array([0.0, 1, 0])).tolist()
+    [0.0, 0.0, 1.0]
+    """
+    a1, a2, a3 = a[..., 0], a[..., 1], a[..., 2]
+    b1, b2, b3 = b[..., 0], b[..., 1], b[..., 2]
+    out: Array = np.stack([a2 * b3 - a3 * b2, a3 * b1 - a1 * b3, a1 * b2 - a2 * b1], axis=-1)
+    return out
+
+
 def twists(pts: Array, dirs: Array) -> Array:
     """Joint twists ``(w, p x w)``, one row per joint.
 
@@ -65,7 +96,7 @@ def twists(pts: Array, dirs: Array) -> Array:
     >>> twists(np.array([[1.0, 0, 0]]), np.array([[0.0, 0, 1]])).tolist()
     [[0.0, 0.0, 1.0, 0.0, -1.0, 0.0]]
     """
-    return np.hstack([dirs, np.cross(pts, dirs)])
+    return np.hstack([dirs, cross(pts, dirs)])
 
 
 def screw_rank(pts: Array, dirs: Array) -> int:
@@ -154,7 +185,7 @@ def closure_and_jacobian(xis: Array, th: Array) -> tuple[Array, Array]:
     W[:, 0, 1], W[:, 0, 2], W[:, 1, 2] = -w[:, 2], w[:, 1], -w[:, 0]
     W[:, 1, 0], W[:, 2, 0], W[:, 2, 1] = w[:, 2], -w[:, 1], w[:, 0]
     Ri = np.eye(3) + np.sin(th)[:, None, None] * W + (1 - np.cos(th))[:, None, None] * (W @ W)
-    c = np.cross(w, v)
+    c = cross(w, v)
     pi = c - np.einsum("nij,nj->ni", Ri, c) + w * np.einsum("ni,ni->n", w, v)[:, None] * th[:, None]
     Rc = np.empty((n + 1, 3, 3))  # Rc[i], pc[i]: the product g_1 ... g_i (i joints)
     pc = np.empty((n + 1, 3))
@@ -165,7 +196,7 @@ def closure_and_jacobian(xis: Array, th: Array) -> tuple[Array, Array]:
     Rw = np.einsum("nij,nj->ni", Rc[:n], w)
     J = np.empty((6, n))
     J[:3] = Rw.T
-    J[3:] = (np.cross(pc[:n], Rw) + np.einsum("nij,nj->ni", Rc[:n], v)).T
+    J[3:] = (cross(pc[:n], Rw) + np.einsum("nij,nj->ni", Rc[:n], v)).T
     R, p = Rc[n], pc[n]
     cth = min(1.0, max(-1.0, (R[0, 0] + R[1, 1] + R[2, 2] - 1) / 2))
     ang = float(np.arccos(cth))
