@@ -53,7 +53,7 @@ __all__ = [
     "stable_hash",
 ]
 
-ENGINE = "cert-2"  # bump when the certification changes, so cached results are not reused
+ENGINE = "cert-3"  # bump when the certification changes, so cached results are not reused
 
 
 def stable_hash(text: str) -> int:
@@ -340,12 +340,15 @@ def certify_loop(
     trials: int = 1,
     shapes: dict[str, _Shape] | None = None,
     measure_uncovered: bool = True,
+    structure: bool = False,
 ) -> Certification:
     """Build ``loop`` under its relation (``loop.junction``) and certify it has ``expected``.
 
     ``shapes`` shares geometry between loops that differ only in the end-effector link. A loop
     no relation covers is not certified; with ``measure_uncovered`` it is built from its printed
-    block conditions and its measured mobility goes into the reason.
+    block conditions and its measured mobility goes into the reason. A ``structure`` (a
+    structural group at its smallest, n = 5, expected mobility 0) needs no between-block
+    relation: built from its printed block conditions it is certified when it measures rank 5.
 
     Parameters
     ----------
@@ -363,6 +366,9 @@ def certify_loop(
         Cache of built and certified shapes, filled in place.
     measure_uncovered : bool
         Build and measure a loop no relation covers.
+    structure : bool
+        The loop is a structural group (expected mobility 0): its printed block conditions are
+        enough.
 
     Returns
     -------
@@ -375,8 +381,8 @@ def certify_loop(
         If ``loop.junction`` names no construction that builds the loop's blocks.
     """
     shapes = {} if shapes is None else shapes
-    covered = loop.junction != NO_RELATION
-    relation = loop.junction if covered else None
+    covered = loop.junction != NO_RELATION or (structure and expected == 0)
+    relation = loop.junction if loop.junction != NO_RELATION else None
     if not covered and not measure_uncovered:
         reason = _uncovered_reason(loop, expected, None)
         return Certification(ident, None, False, reason, {}, {}, None, (), seed, trials)

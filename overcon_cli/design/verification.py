@@ -70,7 +70,9 @@ class Job:
         Certification
             The verdict with its witness geometry and ground choices.
         """
-        return certify_loop(self.id, self.loop, self.expected, seed, trials, shapes)
+        return certify_loop(
+            self.id, self.loop, self.expected, seed, trials, shapes, structure=self.kind == "group"
+        )
 
     def describe(self) -> dict[str, Any]:
         """What is being certified (merged into the ``verify`` record).

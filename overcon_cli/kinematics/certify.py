@@ -113,14 +113,17 @@ class Certificate:
         Returns
         -------
         dict
-            The mobilities, ``path_rad`` (rounded to 1e-6), locked joints, idle pairs, largest
-            residual, ``certified`` and ``reason`` (not ``n`` or the paths).
+            The mobilities, ``path_rad`` (rounded to 1e-6), ``bounded_paths`` (the paths, numbered
+            from 1, that ran their arc length in a bounded motion, short of the target turn),
+            locked joints, idle pairs, largest residual, ``certified`` and ``reason`` (not ``n``
+            or the paths).
         """
         return {
             "expected_mobility": self.expected_mobility,
             "instantaneous_mobility": self.instantaneous_mobility,
             "finite_mobility": self.finite_mobility,
             "path_rad": round(self.path_rad, 6),
+            "bounded_paths": [k for k, p in enumerate(self.paths, 1) if p.bounded],
             "locked_joints": list(self.locked_joints),
             "idle_pairs": [list(p) for p in self.idle_pairs],
             "max_residual": self.max_residual,

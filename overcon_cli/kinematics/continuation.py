@@ -14,7 +14,10 @@ it back onto the closure. A step is accepted only when
 
 Steps grow when the corrector converges fast and are halved when a step fails; a path stops (and
 says why) when the step falls below ``h_min``, and succeeds once some joint has turned
-``target_rad`` or the motion has come back to its start.
+``target_rad``, or the motion has come back to its start, or the path has run ``arc_target``
+(joint-space length) through closed points of constant rank while no joint got ``target_rad``
+from the start: a bounded motion (a loop whose workspace is small on that geometry), reported
+with ``bounded`` set and its largest turn in ``turn``.
 
 >>> import numpy as np
 >>> from overcon_cli.kinematics.screws import twists
@@ -62,6 +65,9 @@ class StepControl:
         Smallest accepted length of the old tangent projected on the new kernel.
     target_rad : float
         A path succeeds once some joint has turned this far.
+    arc_target : float
+        A path also succeeds once it has run this joint-space length (rad) through closed points
+        of constant rank: its motion is bounded, with no joint reaching ``target_rad``.
     max_steps : int
         Step budget (accepted + rejected) of one path.
     """
@@ -75,6 +81,7 @@ class StepControl:
     drift: float = 0.5
     turn_ratio: float = 0.8
     target_rad: float = 1.0
+    arc_target: float = 10.0
     max_steps: int = 600
 
 
@@ -98,6 +105,9 @@ class PathReport:
         Empty when the target was reached (or the path closed), else why it stopped.
     samples : tuple of tuple of float
         Closed configurations on the path: at half the target turn, and at the end.
+    bounded : bool
+        The path ran ``arc_target`` of closed, constant-rank motion without any joint reaching
+        the target turn (a bounded motion).
     """
 
     turn: float
@@ -108,10 +118,11 @@ class PathReport:
     moved: tuple[float, ...]
     stop: str
     samples: tuple[tuple[float, ...], ...] = field(default=(), repr=False)
+    bounded: bool = False
 
     @property
     def ok(self) -> bool:
-        """Target reached (or motion closed) with the rank constant."""
+        """Target reached (or the motion closed, or ran bounded) with the rank constant."""
         return self.stop == ""
 
 
@@ -190,7 +201,7 @@ def follow_path(
     accepted = rejected = 0
     samples: list[tuple[float, ...]] = []
 
-    def report(closed: bool, stop: str) -> PathReport:
+    def report(closed: bool, stop: str, bounded: bool = False) -> PathReport:
         end = tuple(float(x) for x in th)
         return PathReport(
             float(moved.max()),
@@ -201,6 +212,7 @@ def follow_path(
             tuple(float(x) for x in moved),
             stop,
             (*samples, end),
+            bounded,
         )
 
     while float(moved.max()) < c.target_rad:
@@ -236,4 +248,6 @@ def follow_path(
             h = min(h * c.grow, c.h_max)
         if arc > 2.0 and _wrapped_distance(th, th0) < max(h, 1e-3):
             return report(True, "")
+        if arc >= c.arc_target and float(moved.max()) < c.target_rad:
+            return report(False, "", bounded=True)
     return report(False, "")

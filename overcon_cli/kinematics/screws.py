@@ -17,10 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = [
-    "RANK_TOL",
-    "closure_and_jacobian",
-    "cross", "rank_and_kernel", "screw_rank", "twists", "unit"]
+__all__ = ["RANK_TOL", "closure_and_jacobian", "cross", "rank_and_kernel", "screw_rank", "twists", "unit"]
 
 Array = NDArray[np.float64]
 RANK_TOL = 1e-8

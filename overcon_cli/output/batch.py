@@ -82,6 +82,7 @@ class BatchWriter:
         self.rows: list[list[Any]] = []
         self.cases: list[Case] = []
         self.count = 0
+        self.passed = 0
         self._csv = csv.writer(out, lineterminator="\n") if fmt == "csv" else None
         if self._csv is not None:
             self._csv.writerow([c.header for c in self.columns])
@@ -104,6 +105,7 @@ class BatchWriter:
             self.rows.append(safe_cells(row))
             self.cases.append(_safe_case(case))
         self.count += 1
+        self.passed += case.status == "pass"
         self.out.flush()
 
     def _annotate(self, case: Case) -> None:
@@ -123,6 +125,9 @@ class BatchWriter:
             self.out.write("[]\n" if self.count == 0 else "\n]\n")
         elif self.fmt == "junit":
             self.out.write(self._junit())
+        elif self.fmt == "github":
+            title = github_escape(f"overcon {self.suite}", True)
+            self.out.write(f"::notice title={title}::{self.passed} of {self.count} passed\n")
         elif self.fmt in ("table", "markdown", "latex"):
             report = Report(None, [Table(self.title, self.columns, self.rows, self.caption)], list(notes))
             write_report(report, self.fmt, self.out)

@@ -117,9 +117,10 @@ def test_github_annotations_name_the_file(runner, files):
     good, rigid, bad = files
     res = runner.invoke(cli, ["--format", "github", "check-rrrs", good, rigid, bad, "--samples", "72"])
     lines = res.stdout.strip().splitlines()
-    assert len(lines) == 2  # one per problem, none for the mobile file
+    assert len(lines) == 3  # one per problem, none for the mobile file, then the summary
     assert lines[0].startswith("::error file=") and "rigid" in lines[0]
     assert "bad.yaml" in lines[1]
+    assert lines[2] == "::notice title=overcon check-rrrs::1 of 3 passed"
 
 
 def test_json_is_one_shape_for_one_file_and_many(runner, files):

@@ -121,3 +121,31 @@ def test_witness_round_trips(catalogue):
     w = catalogue.certifications[b.id].witness
     pts, _dirs = from_witness(w)
     assert pts.shape == (b.n, 3) and w["ee_link"] == list(b.ee_link)
+
+
+def test_structural_groups_certify_as_structures(cat):
+    """A group at its smallest (n = 5) is a structure: built from its printed blocks, rank 5."""
+    from overcon_cli.design.verification import select_jobs
+
+    jobs = select_jobs(cat, [g.id for g in cat.structural_groups])
+    assert len(jobs) == len(cat.structural_groups)
+    for job in jobs:
+        c = job.run(seed=0, trials=2)
+        assert c.certified, (job.id, c.reason)
+        assert c.certificate["instantaneous_mobility"] == c.certificate["finite_mobility"] == 0
+
+
+def test_a_bounded_two_dof_motion_certifies(cat):
+    """Geometry 18 of sg4-M2-P4P3: the 2-DoF motion keeps every joint within 0.34 rad. The path
+    that does not come back runs 10 rad of closed, rank-5 motion: bounded, and certified."""
+    from overcon_cli.design.catalogue import _shape_key, stable_hash
+    from overcon_cli.kinematics.certify import certify
+    from overcon_cli.kinematics.relations import build
+
+    loop = next(b.loop for b in enumerate_bondings(cat, [2], ["angular"]).bondings if "P4P3" in b.id)
+    rng = np.random.default_rng([0, stable_hash(_shape_key(loop)), 18])
+    pts, dirs = build(loop, loop.junction, rng)
+    c = certify(pts, dirs, 2, rng)
+    assert c.certified, c.reason
+    assert c.path_rad < 1.0 and c.to_record()["bounded_paths"]
+    assert all(p.ok and (p.turn >= 1.0 or p.closed or p.bounded) for p in c.paths)

@@ -591,3 +591,12 @@ def test_tol_must_be_finite_positive(tol: float) -> None:
 def test_params_refuse_non_finite() -> None:
     with pytest.raises(ValueError):
         replace(README, a24=math.inf)
+
+
+@pytest.mark.parametrize("samples", [360, 360_000])
+def test_printed_harrisberger_stays_idle_at_any_resolution(samples) -> None:
+    """Rounding wanders the locked hinge by 1e-12 rad at 360 000 samples: still idle, not mobile
+    (the synth-rrrs default moved to the printed placement z = +a57, S centre at azimuth 30 deg)."""
+    c = solve(replace(PRINTED_HARRISBERGER, xc=1.3 * math.cos(D(30)), yc=0.65), samples=samples)
+    assert c.verdict == "idle"
+    assert all("alpha35" in b.locked for b in c.branches)

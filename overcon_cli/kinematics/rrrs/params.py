@@ -50,7 +50,7 @@ U: float = float(np.finfo(np.float64).eps) / 2.0  #: unit round-off of float64
 DEFAULT_TOL: float = 1e-12  #: default certification tolerance, relative to the link scale
 IDENTITY_FACTOR: float = 64.0  #: a coefficient is zero when |c| <= IDENTITY_FACTOR * err(c)
 RESIDUAL_FACTOR: float = 64.0  #: rounding floor of the residual: RESIDUAL_FACTOR * u * M
-LOCK_FLOOR: float = 1e-12  #: a hinge whose angle ranges over <= LOCK_FLOOR rad is locked
+LOCK_FLOOR: float = 1e-10  #: a hinge whose angle ranges over <= LOCK_FLOOR rad (6e-9 deg) is locked
 LOCK_FACTOR: float = 10.0  #: ... and so is one whose range is <= LOCK_FACTOR times its data noise
 SUSPECT: float = 1e-2  #: ranges below this (rad) get their data noise estimated
 JIGGLE: float = 64.0  #: relative size (in units of u) of the data perturbations of that estimate
