@@ -14,4 +14,4 @@ entries:
     count: 92
     per_column: {a: 23, b: 23, c: 23, d: 23}
     first_entries: {a: "$$$-$$$$", b: "$$$-($$$$)", c: "($$$)-$$$$", d: "($$$)-($$$$)"}
-    source: "Table 7 (column totals; per-column totals as decoded in NOTES.md)"
+    source: "Table 7 (column totals; per-column totals as decoded in docs/decoding.md)"

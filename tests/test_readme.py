@@ -43,9 +43,18 @@ def test_the_example_files_get_the_verdicts_the_readme_prints(runner):
     assert got["mobile.yaml"]["families"] == ["new-asymmetric"]
     assert got["rigid.yaml"]["verdict"] == "rigid"
     shown = [f"{a:.3f}" for a in got["rigid.yaml"]["assembly_deg"]]
-    for line in ("examples/mobile.yaml  eq26-member   mobile", "examples/rigid.yaml   eq26-rounded  rigid"):
-        assert line in README
     assert all(a[:-1] in README for a in shown)
+
+
+def test_the_readme_console_block_is_what_the_tool_prints(runner, monkeypatch):
+    """The table in the README is the tool's own output on a pipe, character for character."""
+    command = "$ overcon check-rrrs examples/mobile.yaml examples/rigid.yaml\n"
+    block = README[README.index(command) + len(command) :]
+    block = block[: block.index("```")]
+    monkeypatch.chdir(ROOT)
+    monkeypatch.delenv("COLUMNS", raising=False)
+    res = runner.invoke(cli, ["check-rrrs", "examples/mobile.yaml", "examples/rigid.yaml"])
+    assert res.exit_code == 1 and res.stdout == block
 
 
 def _table_row(label: str) -> list[str]:

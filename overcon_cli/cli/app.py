@@ -3,7 +3,8 @@
 Exit codes: 0 success; 1 a check did not pass (not mobile, not certified, counts differ from the
 paper); 2 bad input, bad option or an output that could not be written (one line on stderr, no
 traceback); 3 internal error (a bug: one line, rerun with ``--debug`` for the traceback);
-130 interrupted (Ctrl-C).
+130 interrupted (Ctrl-C); 141 the reader of the output went away (a broken pipe, as in
+``overcon enumerate | head``): quiet, the output cut short.
 """
 
 from __future__ import annotations
@@ -26,12 +27,14 @@ __all__ = [
     "EXIT_INTERNAL",
     "EXIT_INTERRUPTED",
     "EXIT_OK",
+    "EXIT_PIPE",
     "OverconGroup",
     "cli",
     "main",
 ]
 
 EXIT_OK, EXIT_FAILED, EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
+EXIT_PIPE = 141  # 128 + SIGPIPE: what a shell reports for a process a closed pipe stops
 
 
 class _Reported(Exception):
@@ -42,13 +45,17 @@ class _Reported(Exception):
         self.code = code
 
 
+class _PipeClosed(Exception):
+    """The reader of stdout went away (click would turn the broken pipe into exit 1)."""
+
+
 class OverconGroup(click.Group):
     """A click group whose errors are one line on stderr with a documented exit code."""
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
             return super().invoke(ctx)
-        except (click.exceptions.Exit, click.exceptions.Abort, click.UsageError, _Reported):
+        except (click.exceptions.Exit, click.exceptions.Abort, click.UsageError, _Reported, _PipeClosed):
             raise
         except click.ClickException as exc:
             raise _Reported(exc.format_message(), EXIT_INPUT) from None
@@ -56,6 +63,8 @@ class OverconGroup(click.Group):
             if state(ctx).debug:
                 raise
             raise _Reported(str(exc), EXIT_INPUT) from None
+        except BrokenPipeError:
+            raise _PipeClosed from None
         except (KeyboardInterrupt, OSError):
             raise
         except Exception as exc:  # a bug: stay one line unless --debug
@@ -86,9 +95,9 @@ class OverconGroup(click.Group):
         except _Reported as exc:
             _say(f"error: {exc}" if exc.code != EXIT_INTERNAL else str(exc))
             sys.exit(exc.code)
-        except BrokenPipeError:
+        except (BrokenPipeError, _PipeClosed):
             _quiet_stdout()
-            sys.exit(EXIT_OK)
+            sys.exit(EXIT_PIPE)
         except OSError as exc:  # stdout or stderr could not be written (a full disk, a closed pipe)
             _quiet_stdout()
             _say(f"error: cannot write the output: {exc.strerror or exc}")
@@ -137,7 +146,7 @@ def cli(ctx: click.Context) -> None:
     """Structural synthesis of overconstrained parallel manipulators with general constraint one.
 
     Exit codes: 0 ok; 1 a check did not pass; 2 bad input, option or output; 3 internal error;
-    130 interrupted.
+    130 interrupted; 141 output cut short (broken pipe).
     """
     state(ctx)
     if ctx.invoked_subcommand is None:

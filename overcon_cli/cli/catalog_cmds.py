@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import click
 
+from overcon_cli.cli import options
 from overcon_cli.cli.options import REPORT, accepts, common
 from overcon_cli.cli.state import state
 
@@ -28,7 +29,7 @@ def catalog_list() -> None:
 
 
 @catalog_group.command("show")
-@click.argument("entry_id")
+@click.argument("entry_id", shell_complete=options.complete_ids)
 @common
 @accepts(*REPORT)
 def catalog_show(entry_id: str) -> None:
@@ -54,9 +55,7 @@ def catalog_validate() -> None:
 
 
 @click.command("show", short_help="Show a bonding or any catalog entry by its id.")
-@click.argument(
-    "ident", metavar="ID", shell_complete=lambda ctx, param, incomplete: _complete_ids(incomplete)
-)
+@click.argument("ident", metavar="ID", shell_complete=options.complete_ids)
 @click.option(
     "--seed",
     type=click.IntRange(0, 2**32 - 1),
@@ -79,15 +78,6 @@ def show(ident: str, seed: int) -> None:
     else:
         assert found.entry is not None
         st.emit(views.catalog_entry(found.kind, found.entry))
-
-
-def _complete_ids(incomplete: str) -> list[object]:
-    from click.shell_completion import CompletionItem
-
-    from overcon_cli.data.catalog import load_catalog
-    from overcon_cli.design.lookup import all_ids
-
-    return [CompletionItem(i) for i in all_ids(load_catalog()) if i.startswith(incomplete)]
 
 
 COMMANDS = [catalog_group, show]

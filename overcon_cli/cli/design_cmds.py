@@ -30,8 +30,8 @@ def _dofs(_: click.Context, __: click.Parameter, value: str | None) -> list[int]
         dofs = [int(x) for x in parts]
     except ValueError:
         raise click.BadParameter("must be comma-separated integers, e.g. 1,1,1") from None
-    if any(f < 0 for f in dofs):
-        raise click.BadParameter("joint DoFs must be >= 0")
+    if any(f < 1 for f in dofs):
+        raise click.BadParameter("joint DoFs must be >= 1")
     return dofs
 
 
@@ -115,11 +115,16 @@ def enumerate_cmd(
             progress=bar.advance,
             measure_uncovered=include_uncertified,
         )
+    st.log(f"rule: {full.candidates} candidates, {full.total} distinct; {catalogue.cache_note}")
+    if catalogue.cache_unwritable:
+        st.info(f"certificates not cached ({catalogue.cache_note.rpartition('; ')[2]})")
     gno = int(group_no) if group_no else None
     listed = [b for b in catalogue.listed(include_uncertified) if matches(b, gno, column, id_glob)]
     filtered = gno is not None or column is not None or id_glob is not None
     comps = compare_with_paper(cat, catalogue.listed(), full.mobilities)
     st.emit(views.enumeration(catalogue, listed, [] if filtered else comps, ground, include_uncertified))
+    if not listed:
+        st.info("no bonding matches these options", always=True)
     if compare_paper:
         for line in views.comparison_lines(comps, classes or tuple(cat.rule.tables), published_classes(cat)):
             st.info(line, always=True)
@@ -134,7 +139,7 @@ def enumerate_cmd(
 
 
 @click.command("verify", short_help="Certify that bondings move as claimed, with a witness.")
-@click.argument("ids", nargs=-1)
+@click.argument("ids", nargs=-1, shell_complete=options.complete_ids)
 @mobility_option
 @conditions_option
 @options.filters
@@ -185,13 +190,17 @@ def verify_cmd(
     jobs = select_jobs(cat, ids, options.mobilities(mob), options.classes(conditions), gno, column, id_glob)
     if not ids and not include_uncertified:
         jobs = [j for j in jobs if j.loop.junction != NO_RELATION]
+    if not jobs:
+        raise click.UsageError("nothing to verify: no bonding matches these options")
     writer = views.verification_writer(st.fmt, sys.stdout, seed, trials, st.run_info())
     ok = True
     shapes: dict[str, object] = {}
     try:
         with progress(len(jobs), "verifying") as bar:
+            st.log(f"verifying {len(jobs)} loop(s), seed {seed}, {trials} geometries each")
             for job in jobs:
                 c = job.run(seed, trials, shapes)
+                st.log(f"{job.id}: {'certified' if c.certified else 'not certified'}")
                 ok &= c.certified
                 views.add_verdict(writer, job, c)
                 bar.advance()

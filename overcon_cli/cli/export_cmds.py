@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
+from overcon_cli.cli import options
 from overcon_cli.cli.options import common
 from overcon_cli.cli.state import state
 
@@ -126,7 +127,9 @@ def _saving(path: str, call: Any, *args: Any, **kwargs: Any) -> Any:
 
 
 @click.command("export")
-@click.argument("target", metavar="ID|PARAMS.yaml", callback=_target)
+@click.argument(
+    "target", metavar="ID|PARAMS.yaml", callback=_target, shell_complete=options.complete_ids_or_files
+)
 @click.option(
     "--to",
     "to",
@@ -209,7 +212,7 @@ def _draw_ground(value: str | None) -> int | str | None:
 
 
 @click.command("draw")
-@click.argument("ident", metavar="ID", callback=_target)
+@click.argument("ident", metavar="ID", callback=_target, shell_complete=options.complete_ids)
 @click.option(
     "-o",
     "--output",
@@ -281,7 +284,9 @@ def draw_cmd(ident: str, out: str, ground_text: str | None, title: str | None, s
 
 
 @click.command("animate")
-@click.argument("target", metavar="ID|PARAMS.yaml", callback=_target)
+@click.argument(
+    "target", metavar="ID|PARAMS.yaml", callback=_target, shell_complete=options.complete_ids_or_files
+)
 @click.option(
     "-o",
     "--output",

@@ -20,6 +20,8 @@ __all__ = [
     "catalog_option",
     "classes",
     "common",
+    "complete_ids",
+    "complete_ids_or_files",
     "conditions_option",
     "mobilities",
     "mobility_option",
@@ -211,3 +213,20 @@ def mobilities(value: str) -> list[int] | None:
 def classes(value: str) -> tuple[str, ...] | None:
     """``all`` -> None (every class), else the one class."""
     return None if value == "all" else (value,)
+
+
+def complete_ids(ctx: click.Context, param: click.Parameter, incomplete: str) -> list[Any]:
+    """Shell completion of bonding and catalog ids (``show``, ``verify``, ``draw``, ...)."""
+    from click.shell_completion import CompletionItem
+
+    from overcon_cli.data.catalog import load_catalog
+    from overcon_cli.design.lookup import all_ids
+
+    return [CompletionItem(i) for i in all_ids(load_catalog()) if i.startswith(incomplete)]
+
+
+def complete_ids_or_files(ctx: click.Context, param: click.Parameter, incomplete: str) -> list[Any]:
+    """Ids as :func:`complete_ids`, and the shell's own file completion (a params file)."""
+    from click.shell_completion import CompletionItem
+
+    return [*complete_ids(ctx, param, incomplete), CompletionItem(incomplete, type="file")]

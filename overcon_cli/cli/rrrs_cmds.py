@@ -79,9 +79,16 @@ def check_rrrs(
     a bad file gets one line on stderr and an error record, and the others are still checked.
 
     Exit codes: 0 every file is mobile; 1 some file is not mobile; 2 some file could not be read
-    or an output could not be written; 3 internal error; 130 interrupted (Ctrl-C).
+    or an output could not be written; 3 internal error; 130 interrupted (Ctrl-C); 141 output
+    cut short (broken pipe).
     """
-    from overcon_cli.design.rrrs_check import CheckResult, check_input, display_path, expand_inputs
+    from overcon_cli.design.rrrs_check import (
+        CheckResult,
+        check_input,
+        display_path,
+        expand_inputs,
+        problem_result,
+    )
     from overcon_cli.output import views
     from overcon_cli.output.render import progress
 
@@ -100,8 +107,10 @@ def check_rrrs(
     status = {"failed": False, "bad": False, "internal": False}
     try:
         with progress(None, "checking") as bar:
-            for source in expand_inputs(files, recursive):
-                if source != STDIN:
+            for source, problem in expand_inputs(files, recursive):
+                if problem is not None:
+                    r = problem_result(source, problem)
+                elif source != STDIN:
                     r = check_input(cat, source, samples, tol)
                 else:
                     data = _read_stdin()
@@ -113,6 +122,8 @@ def check_rrrs(
                 if r.error:
                     status["internal" if r.internal else "bad"] = True
                     st.info(f"error: {r.error}", always=True)
+                    if st.debug and r.trace:
+                        click.echo(r.trace.rstrip("\n"), err=True)
                 elif not r.mobile:
                     status["failed"] = True
                 try:

@@ -32,6 +32,7 @@ class State:
             from overcon_cli.data.catalog import load_catalog
 
             self._catalog = load_catalog(self.catalog_path)
+            self.log(f"catalog {self._catalog.digest} from {self._catalog.root}")
         return self._catalog
 
     def run_info(self) -> dict[str, str]:
@@ -50,6 +51,11 @@ class State:
         if fmt in ("json", "jsonl") and isinstance(report.record, dict):
             report = replace(report, record={**report.record, "run": self.run_info()})
         write_report(report, fmt, sys.stdout)
+
+    def log(self, message: str) -> None:
+        """A line on stderr with ``--verbose`` only (never with ``--quiet``)."""
+        if self.verbose and not self.quiet:
+            self.info(message)
 
     def info(self, message: str, always: bool = False) -> None:
         """A progress or log line on stderr (silent with ``--quiet`` unless ``always``)."""

@@ -435,10 +435,17 @@ class Catalogue:
         The candidates.
     certifications : mapping of str to Certification
         One per candidate id.
+    cache_note : str
+        How the certifications were obtained: read from the on-disk cache, computed and
+        cached, or computed and not cached (and why); for ``--verbose``.
+    cache_unwritable : bool
+        The cache could not be written (the next run certifies again).
     """
 
     enumeration: Enumeration
     certifications: Mapping[str, Certification]
+    cache_note: str = ""
+    cache_unwritable: bool = False
 
     def listed(self, include_uncertified: bool = False) -> list[Bonding]:
         """The certified bondings (and the rest too, when asked).
@@ -535,6 +542,7 @@ def build_catalogue(
     )
     shapes: dict[str, _Shape] = {}
     out = {}
+    hits = 0
     for b in res.bondings:
         covered = b.loop.junction != NO_RELATION
         key = f"{b.id}|{b.loop.junction}|{seed}|{trials}|{int(measure_uncovered or covered)}"
@@ -542,6 +550,7 @@ def build_catalogue(
         if hit is not None:
             try:
                 out[b.id] = Certification.from_record(hit)
+                hits += 1
                 continue
             except (KeyError, TypeError, ValueError, IndexError):
                 pass
@@ -550,5 +559,12 @@ def build_catalogue(
         out[b.id] = c
         if progress is not None:
             progress()
-    cache.save()
-    return Catalogue(res, out)
+    saved = cache.save()
+    fresh = len(out) - hits
+    if cache.path is None:
+        note = f"{fresh} certified afresh (cache off)"
+    elif not saved:
+        note = f"{hits} read from the cache, {fresh} certified afresh; cannot write {cache.path}"
+    else:
+        note = f"{hits} read from the cache {cache.path}, {fresh} certified afresh"
+    return Catalogue(res, out, note, cache.path is not None and not saved)

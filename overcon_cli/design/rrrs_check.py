@@ -17,7 +17,7 @@ import math
 import os
 import warnings
 from collections.abc import Iterator, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -41,6 +41,7 @@ __all__ = [
     "holds",
     "member_of",
     "printed_rows",
+    "problem_result",
     "synthesize",
     "unit_scaled",
 ]
@@ -169,6 +170,7 @@ class CheckResult:
     error: str | None = None
     internal: bool = False
     coefficients: Mapping[str, float | None] | None = None
+    trace: str | None = field(default=None, repr=False, compare=False)  # for --debug, not recorded
 
     @property
     def mobile(self) -> bool:
@@ -218,11 +220,14 @@ class CheckResult:
 
 def display_path(path: str) -> str:
     """``path`` as valid Unicode: bytes that are not UTF-8 (kept by the file system decoding as
-    lone surrogates) become ``\\xNN``; anything else is unchanged.
+    lone surrogates) become ``\\xNN``; ``-`` (standard input) is ``<stdin>``, as in its errors;
+    anything else is unchanged.
 
-    >>> display_path("ok.yaml"), display_path(os.fsdecode(b"bad\\xff.yaml"))
-    ('ok.yaml', 'bad\\\\xff.yaml')
+    >>> display_path("ok.yaml"), display_path(os.fsdecode(b"bad\\xff.yaml")), display_path("-")
+    ('ok.yaml', 'bad\\\\xff.yaml', '<stdin>')
     """
+    if path == STDIN:
+        return "<stdin>"
     try:
         path.encode("utf-8")
         return path
@@ -353,13 +358,23 @@ def check_input(
         p = parse_params(text, "<stdin>") if text is not None else load_params(source)
         return check_params(catalog, p, source, samples, tol)
     except OverconError as exc:
-        return CheckResult(source, error=one_line(str(exc), 1000))
+        return CheckResult(source, error=one_line(str(exc), 1000), trace=_trace())
     except (ArithmeticError, MemoryError, RecursionError) as exc:
         why = one_line(f"{label}: cannot compute ({type(exc).__name__}: {_exc_text(exc)})", 1000)
-        return CheckResult(source, error=why)
+        return CheckResult(source, error=why, trace=_trace())
     except Exception as exc:  # a bug: report it for this input, keep the batch going
         why = f"{label}: internal error ({type(exc).__name__}: {_exc_text(exc)}); please report it"
-        return CheckResult(source, error=one_line(why, 1000), internal=True)
+        return CheckResult(source, error=one_line(why, 1000), internal=True, trace=_trace())
+
+
+def _trace() -> str | None:
+    """The traceback of the exception being handled, bounded (``--debug`` prints it)."""
+    import traceback
+
+    try:
+        return "".join(traceback.format_exc(limit=30))[-20_000:]
+    except (RecursionError, MemoryError):
+        return None
 
 
 def _exc_text(exc: BaseException) -> str:
@@ -379,15 +394,42 @@ def _stdin_text(data: bytes) -> str:
     return decode_utf8(data, "<stdin>")
 
 
-def expand_inputs(args: Sequence[str], recursive: bool) -> Iterator[str]:
-    """The inputs of ``check-rrrs``: each argument, ``-`` for stdin, a directory's YAML files with
-    ``recursive`` (sorted, symbolic links to directories not followed)."""
+def problem_result(source: str, problem: str) -> CheckResult:
+    """The error record of an input that gave nothing to check (see :func:`expand_inputs`).
+
+    Examples
+    --------
+    >>> problem_result("d", "no *.yaml file in this directory").error
+    'd: no *.yaml file in this directory'
+    """
+    return CheckResult(source, error=str(InputError(source, None, problem)))
+
+
+def expand_inputs(args: Sequence[str], recursive: bool) -> Iterator[tuple[str, str | None]]:
+    """The inputs of ``check-rrrs`` as ``(source, problem)``: each argument, ``-`` for stdin, a
+    directory's YAML files with ``recursive`` (sorted, symbolic links to directories not
+    followed). ``problem`` is None, or why a directory gave no file to check: a directory
+    without YAML files, or one that cannot be read, is an input error, never silently nothing.
+
+    Examples
+    --------
+    >>> list(expand_inputs(["a.yaml", "-"], recursive=False))
+    [('a.yaml', None), ('-', None)]
+    """
     for arg in args:
-        if recursive and arg != STDIN and os.path.isdir(arg):
-            for root, dirs, files in os.walk(arg, followlinks=False):
-                dirs.sort()
-                for name in sorted(files):
-                    if name.endswith(YAML_SUFFIXES):
-                        yield str(Path(root) / name)
-        else:
-            yield arg
+        if not (recursive and arg != STDIN and os.path.isdir(arg)):
+            yield arg, None
+            continue
+        found = 0
+        unreadable: list[OSError] = []
+        for root, dirs, files in os.walk(arg, onerror=unreadable.append, followlinks=False):
+            dirs.sort()
+            for name in sorted(files):
+                if name.endswith(YAML_SUFFIXES):
+                    found += 1
+                    yield str(Path(root) / name), None
+        for err in unreadable:
+            where = str(err.filename) if err.filename is not None else arg
+            yield where, f"cannot read the directory ({err.strerror or err})"
+        if not found and not unreadable:
+            yield arg, f"no {' or '.join('*' + x for x in YAML_SUFFIXES)} file in this directory"

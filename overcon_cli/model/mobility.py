@@ -293,14 +293,14 @@ class DesignStep:
     me: int | None = None
     bonding_mobility: int | None = None
 
-    def to_record(self) -> dict[str, int | None]:
+    def to_record(self) -> dict[str, int | str | None]:
         """The quantities of the step, keyed as in the README's schema.
 
         Returns
         -------
         dict
-            ``lambda``, ``loops``, ``d``, ``group_joints``, ``mobility``, ``ee_joints``, ``me`` and
-            ``bonding_mobility`` (None where not computed).
+            ``lambda``, ``loops``, ``d``, ``group_joints``, ``mobility``, ``ee_joints``, ``me``,
+            ``bonding_mobility`` and ``kind`` (None where not computed).
 
         Examples
         --------
@@ -316,7 +316,26 @@ class DesignStep:
             "ee_joints": self.ee_joints,
             "me": self.me,
             "bonding_mobility": self.bonding_mobility,
+            "kind": self.kind,
         }
+
+    @property
+    def kind(self) -> str | None:
+        """What Eq. (28)'s M makes of the joints: a mechanism (M > 0), a structure (M = 0) or a
+        structure with -M redundant constraints (M < 0); None without joint DoFs.
+
+        Examples
+        --------
+        >>> design(5, 1, [1] * 7).kind, design(5, 1, [1] * 5).kind, design(5, 1, [1] * 3).kind
+        ('mechanism', 'structure', 'structure with 2 redundant constraints')
+        """
+        if self.mobility is None:
+            return None
+        if self.mobility > 0:
+            return "mechanism"
+        if self.mobility == 0:
+            return "structure"
+        return f"structure with {-self.mobility} redundant constraints"
 
 
 def design(
@@ -343,7 +362,8 @@ def design(
     Raises
     ------
     DomainError
-        If lambda is not in 2..6, a count is negative, or Me exceeds 2 lambda (redundant motion).
+        If lambda is not in 2..6, a count is negative, a joint DoF is not in 1..lambda, or Me
+        exceeds 2 lambda (redundant motion).
 
     Examples
     --------
@@ -352,6 +372,9 @@ def design(
     """
     d = general_constraint(lam)
     j = group_joint_count(d, loops)
+    if dofs is not None and any(not 1 <= f <= lam for f in dofs):
+        bad = next(f for f in dofs if not 1 <= f <= lam)
+        raise DomainError(f"a joint in subspace lambda = {lam} has 1..{lam} DoF, not {bad}")
     m = mobility(d, loops, dofs) if dofs is not None else None
     me = bm = None
     if ee_joints is not None:

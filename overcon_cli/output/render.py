@@ -35,7 +35,11 @@ def screen_width(out: IO[str]) -> int | None:
 def _console(out: IO[str], width: int | None = None) -> Any:
     from rich.console import Console
 
-    return Console(
+    class _PipeConsole(Console):
+        def on_broken_pipe(self) -> None:  # rich would exit 1 ("a check did not pass") itself
+            raise BrokenPipeError(32, "Broken pipe")
+
+    return _PipeConsole(
         file=out,
         highlight=False,
         markup=False,

@@ -43,6 +43,7 @@ _STEP_LABELS = {
     "ee_joints": "end-effector joints",
     "me": "Me = lambda + sum f (Eq. 34)",
     "bonding_mobility": "M = Me - lambda (Eq. 33)",
+    "kind": "the joints make",
 }
 
 
@@ -291,7 +292,8 @@ def _counts(
     rows.append(all_row + ([published.get("total")] if show_pub else []))
     title = "Certified bondings (computed" + ("; published beside)" if show_pub else ")")
     caption = (
-        f"{res.candidates} candidates of the rule, {res.total} distinct, {uncertified} not certified; "
+        f"{res.candidates} candidates of the rule, {res.total} distinct, {uncertified} not certified, "
+        f"{total} listed; "
         "rejected: " + ", ".join(f"{k} {v}" for k, v in res.rejected.items())
     )
     return Table(title, header, rows, caption)
@@ -322,15 +324,16 @@ def check_writer(fmt: str, out: IO[str], samples: int, tol: float, run: dict[str
 def add_check(writer: BatchWriter, r: CheckResult) -> None:
     """Write one ``check-rrrs`` result: record, table row, CI test case."""
     rec = r.to_record()
+    name = rec["file"]  # shown as in the record: valid Unicode, stdin as <stdin>
     if r.error:
-        row = [r.file, "", "error", "", "", r.error]
-        case = Case(r.file, "error", r.error, file=r.file)
+        row = [name, "", "error", "", "", r.error]
+        case = Case(name, "error", r.error, file=name)
     else:
         verdict = rec.get("verdict") or ("mobile" if rec["mobile"] else "not mobile")
         res = rec["max_residual"]
         why = ", ".join(rec["families"]) if rec["mobile"] else (rec.get("reason") or "")
         row = [
-            r.file,
+            name,
             rec["name"] or "",
             verdict,
             f"{res:.2e}" if isinstance(res, float) else "",
@@ -338,7 +341,7 @@ def add_check(writer: BatchWriter, r: CheckResult) -> None:
             why or "-",
         ]
         case = Case(
-            r.file, "pass" if r.mobile else "failure", f"{verdict}: {why}" if why else verdict, file=r.file
+            name, "pass" if r.mobile else "failure", f"{verdict}: {why}" if why else verdict, file=name
         )
     writer.add(rec, row, case)
 
@@ -487,6 +490,7 @@ def bonding_detail(b: Bonding, c: Certification) -> Report:
             f"instantaneous {cert.get('instantaneous_mobility', '-')}, "
             f"finite {cert.get('finite_mobility', '-')}, path {cert.get('path_rad', '-')} rad",
         ],
+        ["witness seed", f"{c.seed} ({c.trials} geometr{'y' if c.trials == 1 else 'ies'} tried)"],
         ["end-effector DoF", "-" if c.ee_dof is None else f"{c.ee_dof} (best ground link)"],
     ]
     tables = [Table(f"Bonding {b.id}", [Column("key"), Column("value", wrap="words")], kv)]

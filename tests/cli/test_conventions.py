@@ -133,6 +133,8 @@ def test_show_a_bonding_and_a_catalog_entry(runner):
     assert d["kind"] == "example_manipulators" and d["source"].startswith("Table 9.3")
     res = runner.invoke(cli, ["show", "sg4-M2-P3P4-e9"])
     assert res.exit_code == 2 and "did you mean" in res.stderr
+    table = runner.invoke(cli, ["show", "sg7-M2-L3S4-e1-b"], env={"COLUMNS": "200"}).stdout
+    assert re.search(r"witness seed\s+│ 0 \(1 geometry tried\)", table)  # what `animate --seed` takes
 
 
 def test_verify_records_carry_a_witness(runner):
@@ -183,3 +185,57 @@ def test_shell_completion_of_ids(runner):
     assert "sg13-M2-L3L4-e1-bb" in res.stdout
     env = {"_OVERCON_COMPLETE": "bash_complete", "COMP_WORDS": "overcon synth-rrrs new-", "COMP_CWORD": "2"}
     assert "new-asymmetric" in runner.invoke(cli, [], env=env, prog_name="overcon").stdout
+
+
+@pytest.mark.parametrize(
+    "words",
+    [
+        "verify sg-1 sg4-M2-P3",
+        "draw sg4-M2-P3",
+        "export sg4-M2-P3",
+        "animate sg4-M2-P3",
+        "catalog show sg4-M2-P3",
+    ],
+)
+def test_every_id_argument_completes(runner, words):
+    words = f"overcon {words}"
+    env = {
+        "_OVERCON_COMPLETE": "bash_complete",
+        "COMP_WORDS": words,
+        "COMP_CWORD": str(len(words.split()) - 1),
+    }
+    out = runner.invoke(cli, [], env=env, prog_name="overcon").stdout
+    assert "plain,sg4-M2-P3P4-e1" in out.splitlines()
+    assert ("file,sg4-M2-P3" in out.splitlines()) == (words.split()[1] in ("export", "animate"))
+
+
+def test_an_empty_selection_is_said_not_passed(runner):
+    """``verify`` with nothing to verify cannot pass (exit 2); ``enumerate`` says it listed none."""
+    res = runner.invoke(cli, ["verify", "--id", "zzz*"])
+    assert res.exit_code == 2 and "nothing to verify" in res.stderr and res.stdout == ""
+    res = runner.invoke(cli, ["enumerate", "--conditions", "angular", "--group", "7"])
+    assert res.exit_code == 0 and "no bonding matches these options" in res.stderr
+    assert "0 listed" in res.stdout
+
+
+def test_verbose_says_where_the_certificates_come_from(runner, tmp_path, monkeypatch):
+    monkeypatch.setenv("OVERCON_CACHE_DIR", str(tmp_path / "cache"))
+    first = runner.invoke(cli, ["-v", "enumerate", "--mobility", "2"])
+    second = runner.invoke(cli, ["enumerate", "-v", "--mobility", "2"])
+    assert first.exit_code == second.exit_code == 0
+    assert "0 read from the cache" in first.stderr and "catalog " in first.stderr
+    assert "0 certified afresh" in second.stderr
+    quiet = runner.invoke(cli, ["-q", "-v", "enumerate", "--mobility", "2"])
+    assert quiet.stderr == ""
+    plain = runner.invoke(cli, ["verify", "sg-3"])
+    assert "verifying" not in plain.stderr
+    assert "sg-3: certified" in runner.invoke(cli, ["verify", "-v", "sg-3"]).stderr
+
+
+def test_a_cache_that_cannot_be_written_is_said_once(runner, tmp_path, monkeypatch):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    monkeypatch.setenv("OVERCON_CACHE_DIR", str(blocker / "sub"))
+    res = runner.invoke(cli, ["enumerate", "--mobility", "2"])
+    assert res.exit_code == 0 and res.stderr.count("certificates not cached") == 1
+    assert runner.invoke(cli, ["-q", "enumerate", "--mobility", "2"]).stderr == ""

@@ -85,6 +85,7 @@ def test_stdin_and_recursive(tmp_path, runner, good):
     text = open(good).read()  # noqa: SIM115
     res = runner.invoke(cli, ["check-rrrs", "-", "--format", "json"], input=text)
     assert res.exit_code == 0 and json.loads(res.stdout)[0]["verdict"] == "mobile"
+    assert json.loads(res.stdout)[0]["file"] == "<stdin>"  # the name its errors use
     d = tmp_path / "dir" / "sub"
     d.mkdir(parents=True)
     (d / "a.yaml").write_text(text)
@@ -175,3 +176,27 @@ def test_synth_refuses_with_one_line(runner, args, words):
 def test_synth_help_lists_the_settable_keys(runner):
     res = runner.invoke(cli, ["synth-rrrs", "--help"])
     assert res.exit_code == 0 and "new-asymmetric:" in res.stdout and "position of the S centre" in res.stdout
+
+
+def test_a_directory_with_nothing_to_check_is_an_input_error(tmp_path, runner, good):
+    """``-r`` on a directory without YAML files: one error record and exit 2, not an empty
+    batch that exits 0 as if every file were mobile."""
+    (tmp_path / "empty").mkdir()
+    (tmp_path / "full").mkdir()
+    (tmp_path / "full" / "g.yaml").write_text(open(good).read())  # noqa: SIM115
+    args = ["--format", "json", "check-rrrs", "-r", str(tmp_path / "full"), str(tmp_path / "empty")]
+    res = runner.invoke(cli, args)
+    recs = json.loads(res.stdout)
+    assert res.exit_code == 2 and [r["verdict"] for r in recs] == ["mobile", None]
+    assert recs[1]["error"].endswith("empty: no *.yaml or *.yml file in this directory")
+    assert res.stderr.count("\n") == 1 and "no *.yaml" in res.stderr
+
+
+def test_debug_shows_the_traceback_of_a_bad_file_and_keeps_the_batch(tmp_path, runner, good):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("a13: [1\n")
+    plain = runner.invoke(cli, ["check-rrrs", str(bad), good])
+    debug = runner.invoke(cli, ["--debug", "check-rrrs", str(bad), good])
+    assert plain.exit_code == debug.exit_code == 2
+    assert "Traceback" not in plain.stderr and plain.stderr.count("\n") == 1
+    assert "Traceback (most recent call last)" in debug.stderr and "mobile" in debug.stdout

@@ -10,6 +10,8 @@ from __future__ import annotations
 import json
 import os
 import socket
+import subprocess
+from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
@@ -176,3 +178,27 @@ def test_a_stdout_that_cannot_encode_the_names_keeps_every_record(zoo, tmp_path,
     run.stdout.decode("ascii")
     if fmt == "json":
         check_batch(Outcome(run.code, run.stdout.decode(), run.stderr.decode()), args, expected, fmt, True)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["enumerate"],
+        ["--format", "csv", "enumerate"],
+        ["--format", "jsonl", "check-rrrs", "EXAMPLE"],
+        ["check-rrrs", "EXAMPLE"],
+        ["catalog", "list"],
+    ],
+)
+def test_a_closed_pipe_is_quiet_and_exits_141(args):
+    """``overcon ... | head`` where the reader has gone: no message, exit 141 (128 + SIGPIPE),
+    never 1 (which says a check failed) as click and rich would have it."""
+    example = str(Path(__file__).parents[2] / "examples" / "mobile.yaml")
+    r, w = os.pipe()
+    os.close(r)  # the reader is gone before the first write
+    try:
+        argv = [*overcon_argv(), *(example if a == "EXAMPLE" else a for a in args)]
+        p = subprocess.run(argv, stdout=w, stderr=subprocess.PIPE, timeout=60, check=False)
+    finally:
+        os.close(w)
+    assert p.returncode == 141 and p.stderr == b"", (p.returncode, p.stderr[-300:])

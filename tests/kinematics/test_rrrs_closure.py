@@ -600,3 +600,18 @@ def test_printed_harrisberger_stays_idle_at_any_resolution(samples) -> None:
     c = solve(replace(PRINTED_HARRISBERGER, xc=1.3 * math.cos(D(30)), yc=0.65), samples=samples)
     assert c.verdict == "idle"
     assert all("alpha35" in b.locked for b in c.branches)
+
+
+def test_joint_ranges_start_in_the_principal_interval() -> None:
+    """Ranges are unwrapped over the motion and start in (-180, 180]: a full turn of a hinge
+    reads [lo, lo + 360], never [-523, -163]."""
+    from pathlib import Path
+
+    from overcon_cli.data.params import load_params
+
+    c = solve(load_params(Path(__file__).parents[2] / "examples" / "mobile.yaml"), samples=720)
+    assert c.verdict == "mobile"
+    for b in c.branches:
+        for key in ("alpha35", "alpha57"):
+            lo, hi = b.joint_ranges_deg[key]
+            assert -180.0 < lo <= 180.0 and hi >= lo, (key, lo, hi)

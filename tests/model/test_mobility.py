@@ -62,3 +62,17 @@ def test_cli_mobility_usage_errors(runner, args):
     res = runner.invoke(cli, ["mobility", *args])
     assert res.exit_code == 2
     assert len(res.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("dofs", [[7, 9], [1, 6], [0, 1]])
+def test_a_joint_has_1_to_lambda_dofs(dofs):
+    with pytest.raises(DomainError, match=r"has 1\.\.5 DoF"):
+        mobility.design(5, 1, dofs)
+
+
+@pytest.mark.parametrize(
+    ("n", "kind"), [(7, "mechanism"), (5, "structure"), (3, "structure with 2 redundant constraints")]
+)
+def test_what_the_joints_make(n, kind):
+    step = mobility.design(5, 1, [1] * n)
+    assert step.mobility == n - 5 and step.to_record()["kind"] == kind

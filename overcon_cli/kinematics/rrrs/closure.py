@@ -154,7 +154,8 @@ class Branch:
         Intervals of alpha13 (degrees, within [-180, 180]) on which the branch closes.
     joint_ranges_deg : dict
         ``{"alpha13": [min, max], "alpha35": ..., "alpha57": ...}`` over the motion, degrees; each
-        interval is unwrapped from the principal value at its start, the dict is their union.
+        interval is unwrapped and shifted by whole turns so that its minimum is in (-180, 180]
+        (a hinge that turns through 180 deg ends above 180), the dict is their union.
     interval_ranges_deg : tuple of dict
         The same per interval of the algebraic closure set (an interval crossing 180 deg is one).
     locked : tuple of str
@@ -360,9 +361,11 @@ def closure_set(st: Structure) -> ClosureSet:
 
 
 def _unwrapped_range(x: FloatArray) -> tuple[float, float]:
+    """``[lo, hi]`` of the unwrapped angle, shifted by whole turns so that ``lo`` is in (-pi, pi]."""
     y = np.unwrap(x)
-    y = y - TWO_PI * round(float(y[0] - _wrap1(float(y[0]))) / TWO_PI)
-    return float(y.min()), float(y.max())
+    lo, hi = float(y.min()), float(y.max())
+    shift = lo - _wrap1(lo)
+    return lo - shift, hi - shift
 
 
 @dataclass(frozen=True)
