@@ -10,6 +10,7 @@ traceback); 3 internal error (a bug: one line, rerun with ``--debug`` for the tr
 from __future__ import annotations
 
 import contextlib
+import io
 import sys
 from collections.abc import Sequence
 from typing import Any
@@ -80,6 +81,7 @@ class OverconGroup(click.Group):
             _say("error: cannot write the output: standard output is closed")
             sys.exit(EXIT_INPUT)
         _tolerant_streams()
+        _whole_pipe_writes()
         try:
             rv = super().main(args, prog_name or "overcon", standalone_mode=False, **extra)
             sys.stdout.flush()
@@ -119,6 +121,49 @@ def _tolerant_streams() -> None:
             continue
         with contextlib.suppress(ValueError, OSError, AttributeError, TypeError):
             stream.reconfigure(errors="backslashreplace")
+
+
+def _whole_pipe_writes() -> None:
+    """On a pipe, write stdout in pieces of at most ``PIPE_BUF`` bytes.
+
+    Such a write is atomic: when the reader goes away it fails with EPIPE (exit 141) instead of
+    returning a partial count, which CPython takes for success (``| head -c 10`` on a 250 kB
+    document would otherwise exit 0 with the output cut).
+    """
+    import os
+    import stat
+
+    try:
+        fd = sys.stdout.fileno()
+        if not stat.S_ISFIFO(os.fstat(fd).st_mode):
+            return
+        sys.stdout.flush()
+        encoding, errors = sys.stdout.encoding, sys.stdout.errors
+    except (OSError, ValueError, AttributeError, io.UnsupportedOperation):
+        return
+    buffered = io.BufferedWriter(_PipePieces(fd), buffer_size=1 << 16)
+    sys.stdout = io.TextIOWrapper(buffered, encoding=encoding, errors=errors)
+
+
+class _PipePieces(io.RawIOBase):
+    """A raw writer on a pipe's file descriptor that writes ``PIPE_BUF`` bytes at a time (closing
+    it leaves the descriptor open: it is the process's stdout)."""
+
+    def __init__(self, fd: int) -> None:
+        super().__init__()
+        self.fd = fd
+
+    def write(self, data: Any) -> int:
+        import os
+        import select
+
+        return os.write(self.fd, memoryview(data)[: select.PIPE_BUF])
+
+    def writable(self) -> bool:
+        return True
+
+    def fileno(self) -> int:
+        return self.fd
 
 
 def _quiet_stdout() -> None:

@@ -124,7 +124,7 @@ def enumerate_cmd(
     comps = compare_with_paper(cat, catalogue.listed(), full.mobilities)
     st.emit(views.enumeration(catalogue, listed, [] if filtered else comps, ground, include_uncertified))
     if not listed:
-        st.info("no bonding matches these options", always=True)
+        st.info("no bonding matches these options")
     if compare_paper:
         for line in views.comparison_lines(comps, classes or tuple(cat.rule.tables), published_classes(cat)):
             st.info(line, always=True)

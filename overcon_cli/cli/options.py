@@ -20,6 +20,7 @@ __all__ = [
     "catalog_option",
     "classes",
     "common",
+    "complete_files",
     "complete_ids",
     "complete_ids_or_files",
     "conditions_option",
@@ -230,3 +231,10 @@ def complete_ids_or_files(ctx: click.Context, param: click.Parameter, incomplete
     from click.shell_completion import CompletionItem
 
     return [*complete_ids(ctx, param, incomplete), CompletionItem(incomplete, type="file")]
+
+
+def complete_files(ctx: click.Context, param: click.Parameter, incomplete: str) -> list[Any]:
+    """The shell's own file completion (``check-rrrs FILE...``)."""
+    from click.shell_completion import CompletionItem
+
+    return [CompletionItem(incomplete, type="file")]

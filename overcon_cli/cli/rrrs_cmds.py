@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 import click
 
+from overcon_cli.cli import options
 from overcon_cli.cli.options import BATCH, FAMILY, accepts, common
 from overcon_cli.cli.state import state
 
@@ -28,7 +29,7 @@ def _finite_tol(_: click.Context, __: click.Parameter, value: float) -> float:
 
 
 @click.command("check-rrrs", short_help="Loop closure of RRRS linkages: verdict, motion, family.")
-@click.argument("files", nargs=-1, required=True)
+@click.argument("files", nargs=-1, required=True, shell_complete=options.complete_files)
 @click.option(
     "-r", "--recursive", is_flag=True, help="Check every *.yaml / *.yml file under a directory argument."
 )

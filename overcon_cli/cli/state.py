@@ -32,7 +32,8 @@ class State:
             from overcon_cli.data.catalog import load_catalog
 
             self._catalog = load_catalog(self.catalog_path)
-            self.log(f"catalog {self._catalog.digest} from {self._catalog.root}")
+            where = self.catalog_path if self.catalog_path is not None else "the packaged catalog"
+            self.log(f"catalog {self._catalog.digest} from {where}")
         return self._catalog
 
     def run_info(self) -> dict[str, str]:

@@ -209,6 +209,15 @@ def test_every_id_argument_completes(runner, words):
     assert ("file,sg4-M2-P3" in out.splitlines()) == (words.split()[1] in ("export", "animate"))
 
 
+def test_check_rrrs_completes_file_names(runner):
+    env = {
+        "_OVERCON_COMPLETE": "bash_complete",
+        "COMP_WORDS": "overcon check-rrrs examples/mob",
+        "COMP_CWORD": "2",
+    }
+    assert runner.invoke(cli, [], env=env, prog_name="overcon").stdout.splitlines() == ["file,examples/mob"]
+
+
 def test_an_empty_selection_is_said_not_passed(runner):
     """``verify`` with nothing to verify cannot pass (exit 2); ``enumerate`` says it listed none."""
     res = runner.invoke(cli, ["verify", "--id", "zzz*"])
@@ -216,6 +225,8 @@ def test_an_empty_selection_is_said_not_passed(runner):
     res = runner.invoke(cli, ["enumerate", "--conditions", "angular", "--group", "7"])
     assert res.exit_code == 0 and "no bonding matches these options" in res.stderr
     assert "0 listed" in res.stdout
+    res = runner.invoke(cli, ["-q", "enumerate", "--conditions", "angular", "--group", "7"])
+    assert res.exit_code == 0 and res.stderr == ""
 
 
 def test_verbose_says_where_the_certificates_come_from(runner, tmp_path, monkeypatch):

@@ -202,3 +202,15 @@ def test_a_closed_pipe_is_quiet_and_exits_141(args):
     finally:
         os.close(w)
     assert p.returncode == 141 and p.stderr == b"", (p.returncode, p.stderr[-300:])
+
+
+def test_a_reader_that_leaves_mid_document_gives_141():
+    """``overcon enumerate --format json | head -c 10``: the document (250 kB) is larger than the
+    pipe, the reader leaves after 10 bytes. A partial write must not pass for success (exit 0)."""
+    argv = [*overcon_argv(), "--format", "json", "enumerate", "--conditions", "all"]
+    p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert p.stdout is not None and p.stderr is not None
+    head = p.stdout.read(10)
+    p.stdout.close()
+    err = p.stderr.read()
+    assert p.wait(timeout=120) == 141 and err == b"" and head == b'{\n  "bondi'

@@ -615,3 +615,19 @@ def test_joint_ranges_start_in_the_principal_interval() -> None:
         for key in ("alpha35", "alpha57"):
             lo, hi = b.joint_ranges_deg[key]
             assert -180.0 < lo <= 180.0 and hi >= lo, (key, lo, hi)
+
+
+def test_ranges_over_several_intervals_do_not_add_turns() -> None:
+    """A plano-spherical four-bar moving on two intervals: its hinge stays within half a turn on
+    each branch, and the merged range says so (not the 540 degrees of a naive hull)."""
+    p = synthesize("bennett-plano-spherical", {"R": 1.5, "a46": 0.5, "a24": 1.5})
+    c = solve(p, samples=3600)
+    assert c.verdict == "mobile" and len(c.motion) == 2
+    for b in c.branches:
+        for key in ("alpha35", "alpha57"):
+            lo, hi = b.joint_ranges_deg[key]
+            assert -180.0 < lo <= 180.0 and 0.0 <= hi - lo <= 360.0, (b.label, key, lo, hi)
+            for iv in b.interval_ranges_deg:
+                a, z = iv[key]
+                shift = 360.0 * math.floor((a - lo + 1e-9) / 360.0)
+                assert lo - 1e-9 <= a - shift and z - shift <= hi + 1e-9, (key, iv[key], lo, hi)

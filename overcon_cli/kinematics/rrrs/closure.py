@@ -131,7 +131,7 @@ from overcon_cli.kinematics.rrrs.params import (
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
-__all__ = ["HINGE", "Branch", "Closure", "closure_set", "sample_grid", "solve"]
+__all__ = ["HINGE", "Branch", "Closure", "circular_hull", "closure_set", "sample_grid", "solve"]
 
 # ------------------------------------------------------------------------------ results
 
@@ -153,9 +153,11 @@ class Branch:
     motion : tuple of (float, float)
         Intervals of alpha13 (degrees, within [-180, 180]) on which the branch closes.
     joint_ranges_deg : dict
-        ``{"alpha13": [min, max], "alpha35": ..., "alpha57": ...}`` over the motion, degrees; each
-        interval is unwrapped and shifted by whole turns so that its minimum is in (-180, 180]
-        (a hinge that turns through 180 deg ends above 180), the dict is their union.
+        ``{"alpha13": [min, max], "alpha35": ..., "alpha57": ...}`` over the motion, degrees;
+        on each interval a hinge angle is unwrapped and shifted by whole turns so that its
+        minimum is in (-180, 180] (a hinge that turns through 180 deg ends above 180); over
+        several intervals it is the shortest arc of the circle holding them all
+        (:func:`circular_hull`). ``alpha13`` spans the motion intervals.
     interval_ranges_deg : tuple of dict
         The same per interval of the algebraic closure set (an interval crossing 180 deg is one).
     locked : tuple of str
@@ -511,13 +513,48 @@ def _branch_label(st: Structure, k: int, cs: ClosureSet) -> str:
 
 
 def _merge_ranges(traces: Sequence[_ArcTrace]) -> dict[str, list[float]]:
-    out: dict[str, list[float]] = {}
-    for tr in traces:
-        for key, (lo, hi) in tr.ranges.items():
-            cur = out.get(key)
-            lo_d, hi_d = math.degrees(lo), math.degrees(hi)
-            out[key] = [lo_d, hi_d] if cur is None else [min(cur[0], lo_d), max(cur[1], hi_d)]
-    return out
+    """Per angle, the shortest arc of the circle that holds every interval's range (degrees)."""
+    keys = dict.fromkeys(k for tr in traces for k in tr.ranges)
+    return {
+        key: circular_hull(
+            [(math.degrees(lo), math.degrees(hi)) for tr in traces for lo, hi in [tr.ranges[key]]]
+        )
+        for key in keys
+    }
+
+
+def circular_hull(ranges: Sequence[tuple[float, float]]) -> list[float]:
+    """The shortest ``[lo, hi]`` (degrees, ``lo`` in (-180, 180]) that holds every range modulo 360.
+
+    Ranges that are the same angles a turn apart count once: ``[-180, 0]`` and ``[180, 360]``
+    give ``[180, 360]``, not 540 degrees of travel. Ranges that cover the circle give a full
+    turn (more when one range alone turns further).
+
+    Examples
+    --------
+    >>> circular_hull([(-180.0, -0.0), (180.0, 360.0)])
+    [180.0, 360.0]
+    >>> circular_hull([(10.0, 20.0), (170.0, 190.0)])
+    [10.0, 190.0]
+    >>> circular_hull([(170.0, 190.0), (-175.0, -150.0)])
+    [170.0, 210.0]
+    """
+    if len(ranges) == 1:
+        return [float(ranges[0][0]), float(ranges[0][1])]
+    spans = [hi - lo for lo, hi in ranges]
+    widest = max(spans)
+    starts = [lo % 360.0 for lo, _ in ranges]
+    best: tuple[float, float] | None = None
+    for c in starts:
+        length = max((s - c) % 360.0 + w for s, w in zip(starts, spans, strict=True))
+        if best is None or length < best[1] - 1e-9:
+            best = (c, length)
+    assert best is not None
+    c, length = best
+    if length >= 360.0:
+        length = max(360.0, widest)
+    lo = c - 360.0 if c > 180.0 else c
+    return [lo, lo + length]
 
 
 def _trace_branch(
