@@ -56,13 +56,7 @@ def catalog_validate() -> None:
 
 @click.command("show", short_help="Show a bonding or any catalog entry by its id.")
 @click.argument("ident", metavar="ID", shell_complete=options.complete_ids)
-@click.option(
-    "--seed",
-    type=click.IntRange(0, 2**32 - 1),
-    default=0,
-    show_default=True,
-    help="Seed of the witness geometry of a bonding.",
-)
+@options.seed_option()
 @common
 @accepts(*REPORT)
 def show(ident: str, seed: int) -> None:

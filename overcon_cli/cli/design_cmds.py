@@ -117,7 +117,7 @@ def enumerate_cmd(
         )
     st.log(f"rule: {full.candidates} candidates, {full.total} distinct; {catalogue.cache_note}")
     if catalogue.cache_unwritable:
-        st.info(f"certificates not cached ({catalogue.cache_note.rpartition('; ')[2]})")
+        st.info(f"certificates not cached (cannot write {catalogue.cache_path})")
     gno = int(group_no) if group_no else None
     listed = [b for b in catalogue.listed(include_uncertified) if matches(b, gno, column, id_glob)]
     filtered = gno is not None or column is not None or id_glob is not None
@@ -143,13 +143,7 @@ def enumerate_cmd(
 @mobility_option
 @conditions_option
 @options.filters
-@click.option(
-    "--seed",
-    type=click.IntRange(0, 2**32 - 1),
-    default=0,
-    show_default=True,
-    help="Seed of the random geometry.",
-)
+@options.seed_option("Seed of the random geometry.")
 @click.option(
     "--trials", type=click.IntRange(1, 50), default=3, show_default=True, help="Random geometries per loop."
 )

@@ -39,13 +39,7 @@ _LOOP_ONLY = (
     "for an RRRS linkage use 'overcon animate' or 'overcon export'"
 )
 
-seed_option = click.option(
-    "--seed",
-    type=click.IntRange(0, 2**32 - 1),
-    default=0,
-    show_default=True,
-    help="Seed of the certified witness geometry of a bonding.",
-)
+seed_option = options.seed_option("Seed of the certified witness geometry of a bonding.")
 ground_option = click.option(
     "--ground",
     type=click.IntRange(min=1),
@@ -137,14 +131,7 @@ def _saving(path: str, call: Any, *args: Any, **kwargs: Any) -> Any:
     default=None,
     help="Format (default from the -o suffix: .graphml .gml .json .dot/.gv .xml/.mjcf).",
 )
-@click.option(
-    "-o",
-    "--output",
-    "out",
-    type=click.Path(dir_okay=False, allow_dash=True),
-    required=True,
-    help="Output file ('-' for stdout).",
-)
+@options.output_file("Output file ('-' for stdout).", allow_dash=True)
 @ground_option
 @seed_option
 @common
@@ -213,14 +200,7 @@ def _draw_ground(value: str | None) -> int | str | None:
 
 @click.command("draw")
 @click.argument("ident", metavar="ID", callback=_target, shell_complete=options.complete_ids)
-@click.option(
-    "-o",
-    "--output",
-    "out",
-    type=click.Path(dir_okay=False),
-    required=True,
-    help="Picture file: .png, .svg or .pdf.",
-)
+@options.output_file("Picture file: .png, .svg or .pdf.")
 @click.option(
     "--ground",
     "ground_text",
@@ -287,14 +267,7 @@ def draw_cmd(ident: str, out: str, ground_text: str | None, title: str | None, s
 @click.argument(
     "target", metavar="ID|PARAMS.yaml", callback=_target, shell_complete=options.complete_ids_or_files
 )
-@click.option(
-    "-o",
-    "--output",
-    "out",
-    type=click.Path(dir_okay=False),
-    required=True,
-    help="Animation: .gif, .html (one self-contained file) or .mp4 (needs ffmpeg).",
-)
+@options.output_file("Animation: .gif, .html (one self-contained file) or .mp4 (needs ffmpeg).")
 @click.option(
     "--frames",
     type=click.IntRange(2, 400),

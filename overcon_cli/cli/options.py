@@ -26,6 +26,8 @@ __all__ = [
     "conditions_option",
     "mobilities",
     "mobility_option",
+    "output_file",
+    "seed_option",
 ]
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -199,6 +201,25 @@ def filters(f: F) -> F:
     return click.option(
         "--group", "group_no", type=GROUP, default=None, help="Only bondings of structural group N."
     )(f)
+
+
+def seed_option(help_text: str = "Seed of the witness geometry of a bonding.") -> Callable[[F], F]:
+    """``--seed``: the seed of the random (witness) geometry, 0 .. 2**32 - 1."""
+    return click.option(
+        "--seed", type=click.IntRange(0, 2**32 - 1), default=0, show_default=True, help=help_text
+    )
+
+
+def output_file(help_text: str, allow_dash: bool = False) -> Callable[[F], F]:
+    """``-o/--output FILE`` (required), passed as ``out``; never a directory."""
+    return click.option(
+        "-o",
+        "--output",
+        "out",
+        type=click.Path(dir_okay=False, allow_dash=allow_dash),
+        required=True,
+        help=help_text,
+    )
 
 
 no_cache_option = click.option(

@@ -435,17 +435,33 @@ class Catalogue:
         The candidates.
     certifications : mapping of str to Certification
         One per candidate id.
-    cache_note : str
-        How the certifications were obtained: read from the on-disk cache, computed and
-        cached, or computed and not cached (and why); for ``--verbose``.
-    cache_unwritable : bool
-        The cache could not be written (the next run certifies again).
+    cache_path : str or None
+        The on-disk cache used (None when off).
+    cache_hits : int
+        Certifications read from the cache; the others were computed.
+    cache_written : bool
+        False when the cache could not be written (the next run certifies again).
     """
 
     enumeration: Enumeration
     certifications: Mapping[str, Certification]
-    cache_note: str = ""
-    cache_unwritable: bool = False
+    cache_path: str | None = None
+    cache_hits: int = 0
+    cache_written: bool = True
+
+    @property
+    def cache_unwritable(self) -> bool:
+        """The cache is on but could not be written."""
+        return self.cache_path is not None and not self.cache_written
+
+    @property
+    def cache_note(self) -> str:
+        """Where the certifications came from (for ``--verbose``)."""
+        fresh = len(self.certifications) - self.cache_hits
+        if self.cache_path is None:
+            return f"{fresh} certified afresh (cache off)"
+        note = f"{self.cache_hits} read from the cache {self.cache_path}, {fresh} certified afresh"
+        return note + ("" if self.cache_written else "; cannot write it")
 
     def listed(self, include_uncertified: bool = False) -> list[Bonding]:
         """The certified bondings (and the rest too, when asked).
@@ -560,11 +576,4 @@ def build_catalogue(
         if progress is not None:
             progress()
     saved = cache.save()
-    fresh = len(out) - hits
-    if cache.path is None:
-        note = f"{fresh} certified afresh (cache off)"
-    elif not saved:
-        note = f"{hits} read from the cache, {fresh} certified afresh; cannot write {cache.path}"
-    else:
-        note = f"{hits} read from the cache {cache.path}, {fresh} certified afresh"
-    return Catalogue(res, out, note, cache.path is not None and not saved)
+    return Catalogue(res, out, None if cache.path is None else str(cache.path), hits, saved)

@@ -352,7 +352,7 @@ def check_input(
     try:
         if text is None and os.path.isdir(source):
             why = "not a regular file (a directory; use --recursive to check the YAML files in it)"
-            return CheckResult(source, error=str(InputError(source, None, why)))
+            return problem_result(source, why)
         if isinstance(text, bytes):
             text = _stdin_text(text)
         p = parse_params(text, "<stdin>") if text is not None else load_params(source)
