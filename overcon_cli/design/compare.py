@@ -58,8 +58,8 @@ class Comparison:
 
         Examples
         --------
-        >>> Comparison(7, "total", 92, 92).to_record()["agrees"]
-        True
+        >>> Comparison(7, "M = 2", 3, 4).to_record()["agrees"]  # made-up figures
+        False
         """
         return {
             "table": self.table,

@@ -555,7 +555,8 @@ def test_family_conditions_are_scale_free() -> None:
 @pytest.mark.parametrize("fid", FAMILY_IDS)
 def test_synth_default_mobile_and_keys_documented(fid: str) -> None:
     p = synthesize(fid)
-    assert solve(p).verdict == "mobile"
+    c = solve(p)
+    assert c.verdict == "mobile" and fid in families_of(c)  # mobile, and a member of its family
     keys = settable_keys(fid)
     assert "phi" in keys and all(isinstance(v, str) and v for v in keys.values())
 
@@ -631,3 +632,14 @@ def test_ranges_over_several_intervals_do_not_add_turns() -> None:
                 a, z = iv[key]
                 shift = 360.0 * math.floor((a - lo + 1e-9) / 360.0)
                 assert lo - 1e-9 <= a - shift and z - shift <= hi + 1e-9, (key, iv[key], lo, hi)
+
+
+def test_family_overlaps_of_the_defaults() -> None:
+    """Two defaults belong to a second family: Harrisberger's (alpha24 = alpha46 = 90, h = -a57) is
+    a new-symmetric member (alpha46 = 180 - alpha24), Waldron's (S centre at the foot of the fourth
+    Bennett axis) an Eq. (26) new-asymmetric one; the others belong to their own family only."""
+    got = {fid: set(families_of(solve(synthesize(fid)))) for fid in FAMILY_IDS}
+    assert got["harrisberger-sphero-orthogonal"] == {"harrisberger-sphero-orthogonal", "new-symmetric"}
+    assert got["waldron-spherical-bennett"] == {"waldron-spherical-bennett", "new-asymmetric"}
+    others = set(FAMILY_IDS) - {"harrisberger-sphero-orthogonal", "waldron-spherical-bennett"}
+    assert all(got[f] == {f} for f in others), got
