@@ -17,7 +17,7 @@ import tempfile
 import time
 
 from overcon_cli.data.catalog import load_catalog
-from overcon_cli.design.catalogue import build_catalogue
+from overcon_cli.design.certified import build_catalogue
 from overcon_cli.design.enumeration import enumerate_bondings
 
 

@@ -61,7 +61,7 @@ def catalog_validate() -> None:
 @accepts(*REPORT)
 def show(ident: str, seed: int) -> None:
     """Show a bonding (conditions, relation, ground choices, ee DoF, witness) or any catalog entry."""
-    from overcon_cli.design.catalogue import certify_bonding
+    from overcon_cli.design.certification import certify_bonding
     from overcon_cli.design.lookup import find
     from overcon_cli.output import views
 

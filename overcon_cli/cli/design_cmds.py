@@ -96,7 +96,7 @@ def enumerate_cmd(
     certified numerically (mobility n - 5 along >= 1 rad, no locked joint). Exit 0, or 1 with
     --compare-paper when a computed count differs from the published one.
     """
-    from overcon_cli.design.catalogue import build_catalogue
+    from overcon_cli.design.certified import build_catalogue
     from overcon_cli.design.compare import compare_with_paper, published_classes
     from overcon_cli.design.enumeration import enumerate_bondings
     from overcon_cli.design.verification import matches

@@ -17,7 +17,7 @@ from overcon_cli.cli.options import common
 from overcon_cli.cli.state import state
 
 if TYPE_CHECKING:
-    from overcon_cli.design.exports import LoopSubject, Subject
+    from overcon_cli.design.subjects import LoopSubject, Subject
 
 __all__ = ["COMMANDS", "animate_cmd", "draw_cmd", "export_cmd"]
 
@@ -56,14 +56,14 @@ def _target(ctx: click.Context, _: click.Parameter, value: str) -> str:
 
 
 def _resolve(target: str, seed: int) -> Subject:
-    from overcon_cli.design.exports import resolve
+    from overcon_cli.design.subjects import resolve
 
     return resolve(state().catalog(), target, seed)
 
 
 def _ground(subject: Subject, ground: int | None) -> int | None:
     """The ground link to use: checked ``--ground`` or the default (None for an RRRS linkage)."""
-    from overcon_cli.design.exports import LoopSubject
+    from overcon_cli.design.subjects import LoopSubject
     from overcon_cli.model.errors import DomainError
 
     if not isinstance(subject, LoopSubject):
@@ -163,7 +163,7 @@ def export_cmd(target: str, to: str | None, out: str, ground: int | None, seed: 
             + " and ".join(map(str, exp.motors))
         )
         return
-    from overcon_cli.design.exports import LoopSubject
+    from overcon_cli.design.subjects import LoopSubject
     from overcon_cli.output.graphs import graph_text
 
     graph = subject.graph(ground) if isinstance(subject, LoopSubject) else subject.graph()
@@ -175,7 +175,7 @@ def export_cmd(target: str, to: str | None, out: str, ground: int | None, seed: 
 
 
 def _loop_only(subject: Subject, command: str) -> LoopSubject:
-    from overcon_cli.design.exports import LoopSubject
+    from overcon_cli.design.subjects import LoopSubject
 
     if not isinstance(subject, LoopSubject):
         raise click.UsageError(_LOOP_ONLY.format(command=command))
@@ -222,7 +222,7 @@ def draw_cmd(ident: str, out: str, ground_text: str | None, title: str | None, s
     _suffix(out, PICTURE_SUFFIXES, "picture")
     _need_plot("draw")
     st = state()
-    from overcon_cli.design.exports import is_params_file
+    from overcon_cli.design.subjects import is_params_file
 
     if is_params_file(ident):
         raise click.UsageError(_LOOP_ONLY.format(command="draw"))
@@ -311,7 +311,7 @@ def animate_cmd(
     st = state()
     subject = _resolve(target, seed)
     g = _ground(subject, ground)
-    from overcon_cli.design.exports import LoopSubject
+    from overcon_cli.design.subjects import LoopSubject
     from overcon_cli.output.animate import animate_loop, animate_rrrs, draw_frame
 
     if isinstance(subject, LoopSubject):

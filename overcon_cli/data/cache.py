@@ -1,6 +1,6 @@
 """A cache of computed certificates on disk, so that a second listing does not redo the numerics.
 
-Nothing in it is typed in: every entry is what :mod:`overcon_cli.design.catalogue` computed on
+Nothing in it is typed in: every entry is what :mod:`overcon_cli.design.certified` computed on
 this machine, stored with its witness geometry so it can be re-checked. The file is named after
 the package version, the certification engine and the catalog digest, so any change of code or
 catalog starts a new one. Where it lives: ``$OVERCON_CACHE_DIR``, else ``$XDG_CACHE_HOME/overcon``,

@@ -13,7 +13,7 @@ The rule (README "Enumeration rule"; its numbers come from the catalog's ``bondi
 5. Candidates whose loops (kinds, ee link, relation) have the same canonical form are the same
    bonding, whichever groups they came from.
 
-Which candidates really move is decided by :mod:`overcon_cli.design.catalogue`.
+Which candidates really move is decided by :mod:`overcon_cli.design.certified`.
 
 >>> from overcon_cli.data.catalog import load_catalog
 >>> res = enumerate_bondings(load_catalog(), mobilities=[2], classes=["angular"])

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from fnmatch import fnmatchcase
 from typing import TYPE_CHECKING, Any
 
-from overcon_cli.design.catalogue import Certification, certify_loop
+from overcon_cli.design.certification import Certification, certify_loop
 from overcon_cli.design.enumeration import NO_RELATION, Bonding, enumerate_bondings
 from overcon_cli.kinematics.relations import applies
 from overcon_cli.model.errors import DomainError, one_line
@@ -63,7 +63,7 @@ class Job:
             Number of geometries.
         shapes : dict, optional
             Geometry shared between jobs of one loop shape (see
-            :func:`~overcon_cli.design.catalogue.certify_loop`).
+            :func:`~overcon_cli.design.certification.certify_loop`).
 
         Returns
         -------

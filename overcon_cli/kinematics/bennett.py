@@ -25,43 +25,20 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from overcon_cli.kinematics.screws import Array, unit
+from overcon_cli.kinematics.se3 import Array, rot_x, rot_z, translation, unit
 from overcon_cli.model.errors import DomainError
 
 __all__ = [
     "MIRROR",
-    "apply_rigid",
     "bennett_axes",
     "bennett_b",
     "bennett_theta2",
     "dh_axes",
-    "line_frame",
     "mirror_triple",
     "random_bennett",
-    "random_rigid",
 ]
 
 MIRROR = np.diag([1.0, 1.0, -1.0])  # reflection in the plane z = 0
-
-
-def _rot_z(t: float) -> Array:
-    c, s = np.cos(t), np.sin(t)
-    m = np.eye(4)
-    m[:2, :2] = [[c, -s], [s, c]]
-    return m
-
-
-def _rot_x(t: float) -> Array:
-    c, s = np.cos(t), np.sin(t)
-    m = np.eye(4)
-    m[1:3, 1:3] = [[c, -s], [s, c]]
-    return m
-
-
-def _trans(x: float = 0.0, z: float = 0.0) -> Array:
-    m = np.eye(4)
-    m[0, 3], m[2, 3] = x, z
-    return m
 
 
 def dh_axes(
@@ -100,87 +77,8 @@ def dh_axes(
     for i in range(len(theta)):
         pts.append(f[:3, 3].copy())
         dirs.append(f[:3, 2].copy())
-        f = f @ _rot_z(theta[i]) @ _trans(z=d[i]) @ _trans(x=a[i]) @ _rot_x(alpha[i])
+        f = f @ rot_z(theta[i]) @ translation(z=d[i]) @ translation(x=a[i]) @ rot_x(alpha[i])
     return np.array(pts), np.array(dirs)
-
-
-def random_rigid(rng: np.random.Generator, scale: float = 1.0) -> Array:
-    """A random rigid motion (homogeneous 4 x 4).
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of the rotation and translation.
-    scale : float
-        The translation's coordinates are uniform in ``[-scale, scale]``.
-
-    Returns
-    -------
-    (4, 4) array
-        A proper rotation and a translation.
-    """
-    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
-    if np.linalg.det(q) < 0:
-        q[:, 0] = -q[:, 0]
-    m = np.eye(4)
-    m[:3, :3] = q
-    m[:3, 3] = rng.uniform(-scale, scale, 3)
-    return m
-
-
-def apply_rigid(m: Array, pts: Array, dirs: Array) -> tuple[Array, Array]:
-    """Apply a rigid motion to axis lines.
-
-    Parameters
-    ----------
-    m : (4, 4) array
-        Homogeneous rigid motion.
-    pts, dirs : (k, 3) arrays
-        A point and a direction of each line.
-
-    Returns
-    -------
-    points, dirs : (k, 3) arrays
-        The moved points and turned directions.
-
-    Examples
-    --------
-    >>> m = np.eye(4); m[:3, 3] = [1.0, 2.0, 3.0]
-    >>> [x.tolist() for x in apply_rigid(m, np.zeros((1, 3)), np.array([[1.0, 0, 0]]))]
-    [[[1.0, 2.0, 3.0]], [[1.0, 0.0, 0.0]]]
-    """
-    return pts @ m[:3, :3].T + m[:3, 3], dirs @ m[:3, :3].T
-
-
-def line_frame(p: Array, w: Array, hint: Array) -> Array:
-    """A frame with origin ``p`` and ``z`` along ``w``.
-
-    Parameters
-    ----------
-    p : (3,) array
-        Origin.
-    w : (3,) array
-        Direction of ``z`` (any length).
-    hint : (3,) array
-        A direction not parallel to ``w``: ``x`` is along ``w x hint``.
-
-    Returns
-    -------
-    (4, 4) array
-        Homogeneous, right-handed frame.
-
-    Examples
-    --------
-    >>> m = line_frame(np.array([1.0, 2, 3]), np.array([0.0, 0, 2]), np.array([1.0, 0, 0]))
-    >>> m[:3, 0].tolist(), m[:3, 3].tolist()
-    ([0.0, 1.0, 0.0], [1.0, 2.0, 3.0])
-    """
-    z = unit(w)
-    x = unit(np.cross(z, hint))
-    m = np.eye(4)
-    m[:3, :3] = np.column_stack([x, np.cross(z, x), z])
-    m[:3, 3] = p
-    return m
 
 
 def bennett_theta2(alpha: float, beta: float, theta1: float) -> float:

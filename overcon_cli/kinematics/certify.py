@@ -36,14 +36,8 @@ from typing import Any
 import numpy as np
 
 from overcon_cli.kinematics.continuation import PathReport, StepControl, follow_path
-from overcon_cli.kinematics.screws import (
-    Array,
-    closure_and_jacobian,
-    cross,
-    rank_and_kernel,
-    twists,
-    unit,
-)
+from overcon_cli.kinematics.screws import closure_and_jacobian, rank_and_kernel, twists
+from overcon_cli.kinematics.se3 import Array, cross, legs, unit
 from overcon_cli.model.errors import DomainError
 
 __all__ = [
@@ -56,7 +50,6 @@ __all__ = [
     "finite_mobility",
     "from_witness",
     "kernel_samples",
-    "legs",
     "moved_axes",
     "to_witness",
 ]
@@ -292,38 +285,6 @@ def finite_mobility(inst: int, paths: Sequence[PathReport]) -> int:
     2
     """
     return inst if any(p.turn >= FINITE_RAD for p in paths) else 0
-
-
-def legs(n: int, ee_link: int, ground_link: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
-    """The joints of the two legs from the end-effector link to the ground link.
-
-    Parameters
-    ----------
-    n : int
-        Number of joints of the loop.
-    ee_link, ground_link : int
-        The end-effector and the ground link (link ``k`` joins joints ``k`` and ``k + 1``).
-
-    Returns
-    -------
-    tuple of tuple of int
-        The joints from the end effector to the ground, forward and backward along the loop.
-
-    Raises
-    ------
-    DomainError
-        If the two links are the same.
-
-    Examples
-    --------
-    >>> legs(7, 1, 3)
-    ((2, 3), (4, 5, 6, 7, 1))
-    """
-    if ee_link == ground_link:
-        raise DomainError("the ground link must differ from the end-effector link")
-    leg1 = tuple((ee_link + k - 1) % n + 1 for k in range(1, (ground_link - ee_link) % n + 1))
-    leg2 = tuple((ground_link + k) % n + 1 for k in range((ee_link - ground_link) % n))
-    return leg1, leg2
 
 
 def kernel_samples(

@@ -37,7 +37,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from overcon_cli.kinematics.screws import RANK_TOL, Array, closure_and_jacobian, rank_and_kernel, unit
+from overcon_cli.kinematics.screws import RANK_TOL, closure_and_jacobian, rank_and_kernel
+from overcon_cli.kinematics.se3 import Array, angle_gap, unit
 
 __all__ = ["CLOSE_TOL", "PathReport", "StepControl", "correct", "follow_path"]
 
@@ -168,10 +169,6 @@ def correct(xis: Array, th: Array, max_newton: int) -> tuple[Array, bool, int, f
     return th, False, max_newton, res, J  # pragma: no cover - the loop always returns
 
 
-def _wrapped_distance(a: Array, b: Array) -> float:
-    return float(np.linalg.norm(np.angle(np.exp(1j * (a - b)))))
-
-
 def follow_path(
     xis: Array, th0: Array, tangent: Array, rank0: int, control: StepControl | None = None
 ) -> PathReport:
@@ -246,7 +243,7 @@ def follow_path(
             samples.append(tuple(float(x) for x in th))
         if iters <= c.fast_iters:
             h = min(h * c.grow, c.h_max)
-        if arc > 2.0 and _wrapped_distance(th, th0) < max(h, 1e-3):
+        if arc > 2.0 and float(np.linalg.norm(angle_gap(th - th0))) < max(h, 1e-3):
             return report(True, "")
         if arc >= c.arc_target and float(moved.max()) < c.target_rad:
             return report(False, "", bounded=True)

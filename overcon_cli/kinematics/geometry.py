@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from overcon_cli.kinematics.screws import Array, unit
+from overcon_cli.kinematics.se3 import Array, unit
 from overcon_cli.model.errors import NotConstructible
 
 if TYPE_CHECKING:

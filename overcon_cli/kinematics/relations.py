@@ -39,7 +39,7 @@ import numpy as np
 
 from overcon_cli.kinematics import bennett as bn
 from overcon_cli.kinematics.geometry import random_axes
-from overcon_cli.kinematics.screws import Array, unit
+from overcon_cli.kinematics.se3 import Array, apply_rigid, line_frame, random_rigid, unit
 from overcon_cli.model.errors import NotConstructible
 
 if TYPE_CHECKING:
@@ -101,14 +101,14 @@ def _angular(pair: tuple[str, str]) -> Builder:
 
 def _bennett_s(kinds: Kinds, rng: np.random.Generator) -> tuple[Array, Array]:
     i, j = _orient(kinds, ("L",), "S")
-    pts, dirs = bn.bennett_axes(*bn.random_bennett(rng), base=bn.random_rigid(rng))
+    pts, dirs = bn.bennett_axes(*bn.random_bennett(rng), base=random_rigid(rng))
     p = pts[3] + rng.uniform(-1.0, 1.0) * dirs[3]
     return _assemble(i, (pts[:3], dirs[:3]), _s_block(p, kinds[j][1], rng))
 
 
 def _bennett_p(kinds: Kinds, rng: np.random.Generator) -> tuple[Array, Array]:
     i, j = _orient(kinds, ("L",), "P")
-    pts, dirs = bn.bennett_axes(*bn.random_bennett(rng), base=bn.random_rigid(rng))
+    pts, dirs = bn.bennett_axes(*bn.random_bennett(rng), base=random_rigid(rng))
     return _assemble(i, (pts[:3], dirs[:3]), _p_block(dirs[3], kinds[j][1], rng, pts[3]))
 
 
@@ -121,8 +121,8 @@ def _mirror_s(kinds: Kinds, rng: np.random.Generator) -> tuple[Array, Array]:
     i, j = _orient(kinds, ("L", "T"), "S")
     pts, dirs = _triple(kinds[i][0], rng)
     sp, sd = _s_block(np.r_[rng.uniform(-1.5, 1.5, 2), 0.0], kinds[j][1], rng)
-    m = bn.random_rigid(rng)
-    return _assemble(i, bn.apply_rigid(m, pts, dirs), bn.apply_rigid(m, sp, sd))
+    m = random_rigid(rng)
+    return _assemble(i, apply_rigid(m, pts, dirs), apply_rigid(m, sp, sd))
 
 
 def _mirror_p(kinds: Kinds, rng: np.random.Generator) -> tuple[Array, Array]:
@@ -130,23 +130,23 @@ def _mirror_p(kinds: Kinds, rng: np.random.Generator) -> tuple[Array, Array]:
     pts, dirs = _triple(kinds[i][0], rng)
     u = np.r_[unit(rng.normal(size=2)), 0.0]
     pp, pd = _p_block(u, kinds[j][1], rng, pts[1])
-    m = bn.random_rigid(rng)
-    return _assemble(i, bn.apply_rigid(m, pts, dirs), bn.apply_rigid(m, pp, pd))
+    m = random_rigid(rng)
+    return _assemble(i, apply_rigid(m, pts, dirs), apply_rigid(m, pp, pd))
 
 
 def _double_bennett(kinds: Kinds, rng: np.random.Generator) -> tuple[Array, Array]:
     if sorted(kinds) != [("L", 3), ("L", 4)]:
         raise NotConstructible("the relation needs an L3 and an L4 block")
-    pa, da = bn.bennett_axes(*bn.random_bennett(rng), base=bn.random_rigid(rng))
+    pa, da = bn.bennett_axes(*bn.random_bennett(rng), base=random_rigid(rng))
     pb, db = bn.bennett_axes(*bn.random_bennett(rng))
     # put B's fourth axis on A's fourth axis: a random turn about it and slide along it
-    m_b = bn.line_frame(pb[3], db[3], rng.normal(size=3))
-    m_a = bn.line_frame(pa[3], da[3], rng.normal(size=3))
+    m_b = line_frame(pb[3], db[3], rng.normal(size=3))
+    m_a = line_frame(pa[3], da[3], rng.normal(size=3))
     ang = rng.uniform(-np.pi, np.pi)
     turn = np.eye(4)
     turn[:2, :2] = [[np.cos(ang), -np.sin(ang)], [np.sin(ang), np.cos(ang)]]
     turn[2, 3] = rng.uniform(-0.8, 0.8)
-    pb, db = bn.apply_rigid(m_a @ turn @ np.linalg.inv(m_b), pb, db)
+    pb, db = apply_rigid(m_a @ turn @ np.linalg.inv(m_b), pb, db)
     if kinds[0][1] == 3:  # L3 first: joints 1-3 = A1..A3, joints 4-7 = B1..B4 (B4 next to A1)
         return np.vstack([pa[:3], pb]), np.vstack([da[:3], db])
     return np.vstack([pb, pa[:3]]), np.vstack([db, da[:3]])  # B4 = joint 4, next to A1 = joint 5
@@ -164,7 +164,7 @@ def _printed_block(kind: str, k: int, rng: np.random.Generator) -> tuple[Array, 
     else:
         raise NotConstructible(f"no printed construction for block kind {kind}")
     theta = rng.uniform(-np.pi, np.pi, k).tolist()
-    return bn.dh_axes([*lengths, 0.0], [*alphas, 0.0], [0.0] * k, theta, bn.random_rigid(rng))
+    return bn.dh_axes([*lengths, 0.0], [*alphas, 0.0], [0.0] * k, theta, random_rigid(rng))
 
 
 def _printed(kinds: Kinds, rng: np.random.Generator) -> tuple[Array, Array]:

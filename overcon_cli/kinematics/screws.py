@@ -15,62 +15,12 @@ screw matrix.
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import NDArray
 
-__all__ = ["RANK_TOL", "closure_and_jacobian", "cross", "rank_and_kernel", "screw_rank", "twists", "unit"]
+from overcon_cli.kinematics.se3 import Array, cross
 
-Array = NDArray[np.float64]
+__all__ = ["RANK_TOL", "closure_and_jacobian", "rank_and_kernel", "screw_rank", "twists"]
+
 RANK_TOL = 1e-8
-
-
-def unit(v: Array) -> Array:
-    """Normalise along the last axis.
-
-    Parameters
-    ----------
-    v : array
-        Vectors along the last axis (none of them zero).
-
-    Returns
-    -------
-    array
-        The unit vectors, same shape.
-
-    Examples
-    --------
-    >>> unit(np.array([3.0, 4.0, 0.0])).tolist()
-    [0.6, 0.8, 0.0]
-    """
-    out: Array = v / np.linalg.norm(v, axis=-1, keepdims=True)
-    return out
-
-
-def cross(a: Array, b: Array) -> Array:
-    """Cross product of 3-vectors along the last axis (``np.cross`` without its axis handling).
-
-    ``np.cross`` spends most of its time moving axes; the continuation calls this thousands of
-    times per loop on arrays of a dozen rows, where the explicit components are several times
-    faster.
-
-    Parameters
-    ----------
-    a, b : (..., 3) arrays
-        Vectors along the last axis; the leading shapes broadcast.
-
-    Returns
-    -------
-    (..., 3) array
-        ``a x b``.
-
-    Examples
-    --------
-    >>> cross(np.array([1.0, 0, 0]), np.array([0.0, 1, 0])).tolist()
-    [0.0, 0.0, 1.0]
-    """
-    a1, a2, a3 = a[..., 0], a[..., 1], a[..., 2]
-    b1, b2, b3 = b[..., 0], b[..., 1], b[..., 2]
-    out: Array = np.stack([a2 * b3 - a3 * b2, a3 * b1 - a1 * b3, a1 * b2 - a2 * b1], axis=-1)
-    return out
 
 
 def twists(pts: Array, dirs: Array) -> Array:

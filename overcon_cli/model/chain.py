@@ -30,6 +30,7 @@ __all__ = [
     "is_isomorphic",
     "joint_kinds",
     "loop_graph",
+    "rrrs_graph",
 ]
 
 _NODE_MATCH = iso.categorical_node_match(["role", "junction"], ["link", ""])
@@ -166,3 +167,14 @@ def automorphisms(g: nx.Graph) -> list[dict[int, int]]:
     """
     gm = iso.GraphMatcher(g, g, node_match=_NODE_MATCH, edge_match=_EDGE_MATCH)
     return list(gm.isomorphisms_iter())
+
+
+def rrrs_graph(name: str, attrs: dict[str, Any] | None = None) -> nx.Graph:
+    """The graph of an RRRS linkage: links 1-4 (4 = ground), hinges 1-3 (``R``), ball 4 (``SPH``)."""
+    g = nx.Graph(id=name, n=4, **dict(attrs or {}))
+    for link in range(1, 5):
+        g.add_node(link, role="ground" if link == 4 else "link", junction="", joints=[link, link % 4 + 1])
+    for j in range(1, 5):
+        a, b = (j - 2) % 4 + 1, j
+        g.add_edge(a, b, joint=j, kind="SPH" if j == 4 else "R", block=0 if j < 4 else 1)
+    return g

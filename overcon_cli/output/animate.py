@@ -28,6 +28,8 @@ import numpy as np
 from matplotlib import animation
 from numpy.typing import ArrayLike, NDArray
 
+from overcon_cli.kinematics.se3 import unit
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
@@ -66,11 +68,6 @@ _ICON_CSS = (
 _CDN_LINK = re.compile(r"<link[^>]*font-awesome[^>]*>", re.S)
 
 
-def _unit(v: FArray) -> FArray:
-    out: FArray = v / np.linalg.norm(v, axis=-1, keepdims=True)
-    return out
-
-
 def _size(p: FArray) -> float:
     d = p[:, None, :] - p[None, :, :]
     s = float(np.sqrt((d**2).sum(-1)).max())
@@ -87,7 +84,7 @@ def loop_sites(frames: Sequence[Frame], offset: float = 0.3) -> tuple[list[FArra
     if not frames:
         raise ValueError("no frames")
     p0 = np.asarray(frames[0][0], dtype=float)
-    d0 = _unit(np.asarray(frames[0][1], dtype=float))
+    d0 = unit(np.asarray(frames[0][1], dtype=float))
     if p0.ndim != 2 or p0.shape[1] != 3 or d0.shape != p0.shape:
         raise ValueError("each frame must be (points (n, 3), dirs (n, 3))")
     size = _size(p0)
@@ -99,7 +96,7 @@ def loop_sites(frames: Sequence[Frame], offset: float = 0.3) -> tuple[list[FArra
     sites, dirs = [], []
     for pts, ds in frames:
         p = np.asarray(pts, dtype=float)
-        d = _unit(np.asarray(ds, dtype=float))
+        d = unit(np.asarray(ds, dtype=float))
         if p.shape != p0.shape or d.shape != p0.shape:
             raise ValueError("all frames must have the same number of joints")
         sites.append(p + shift[:, None] * d)

@@ -48,14 +48,15 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from overcon_cli.kinematics.se3 import frame_on_axis, legs_from_ground, quat_from_matrix, unit
+
 if TYPE_CHECKING:
-    from overcon_cli.design.exports import Subject
+    from overcon_cli.design.subjects import Subject
 
 __all__ = [
     "Export",
     "SolverSettings",
     "joint_sites",
-    "leg_joints",
     "loop_to_mjcf",
     "model_size",
     "rrrs_to_mjcf",
@@ -117,15 +118,6 @@ class SolverSettings:
 # ----------------------------------------------------------------------------- geometry helpers
 
 
-def _unit(v: ArrayLike) -> FArray:
-    a = np.asarray(v, dtype=float)
-    n = np.linalg.norm(a, axis=-1, keepdims=True)
-    if np.any(n < 1e-12):
-        raise ValueError("zero-length axis direction")
-    out: FArray = a / n
-    return out
-
-
 def _check_loop(points: ArrayLike, dirs: ArrayLike) -> tuple[FArray, FArray]:
     p = np.asarray(points, dtype=float)
     d = np.asarray(dirs, dtype=float)
@@ -135,7 +127,7 @@ def _check_loop(points: ArrayLike, dirs: ArrayLike) -> tuple[FArray, FArray]:
         raise ValueError(f"a loop needs at least 4 joints, got {len(p)}")
     if not (np.all(np.isfinite(p)) and np.all(np.isfinite(d))):
         raise ValueError("points and dirs must be finite")
-    return p, _unit(d)
+    return p, unit(d, check=True)
 
 
 def model_size(points: ArrayLike) -> float:
@@ -170,7 +162,7 @@ def joint_sites(points: ArrayLike, dirs: ArrayLike, offset: float = 0.3) -> FArr
         One point on each axis.
     """
     p = np.asarray(points, dtype=float)
-    d = _unit(dirs)
+    d = unit(dirs, check=True)
     size = model_size(p)
     tol = 1e-6 * size
     centre = p.mean(axis=0)
@@ -185,21 +177,6 @@ def joint_sites(points: ArrayLike, dirs: ArrayLike, offset: float = 0.3) -> FArr
     return out
 
 
-def leg_joints(n: int, ground_link: int, ee_link: int) -> tuple[list[int], list[int]]:
-    """Joints of the two legs from the ground link to the end-effector link, ground first.
-
-    Leg 1 runs forward (joints ``g+1, ..., e``), leg 2 backward (joints ``g, g-1, ..., e+1``).
-
-    >>> leg_joints(7, 7, 3)
-    ([1, 2, 3], [7, 6, 5, 4])
-    """
-    _check_links(n, ground_link, ee_link)
-    g, e = ground_link, ee_link
-    fwd = [(g + k - 1) % n + 1 for k in range(1, (e - g) % n + 1)]
-    bwd = [(g - k - 1) % n + 1 for k in range((g - e) % n)]
-    return fwd, bwd
-
-
 def _check_links(n: int, ground_link: int, ee_link: int | None) -> None:
     if not 1 <= ground_link <= n:
         raise ValueError(f"ground_link must be in 1..{n}, got {ground_link}")
@@ -208,45 +185,6 @@ def _check_links(n: int, ground_link: int, ee_link: int | None) -> None:
             raise ValueError(f"ee_link must be in 1..{n}, got {ee_link}")
         if ee_link == ground_link:
             raise ValueError("ee_link must differ from ground_link")
-
-
-def _frame(origin: FArray, z: FArray, toward: FArray | None) -> FArray:
-    """4x4 pose with the given origin, z axis and x axis pointing (as far as possible) toward."""
-    z = z / np.linalg.norm(z)
-    x = None
-    if toward is not None:
-        v = toward - origin
-        v = v - np.dot(v, z) * z
-        if np.linalg.norm(v) > 1e-9 * max(1.0, float(np.linalg.norm(toward - origin))):
-            x = v / np.linalg.norm(v)
-    if x is None:
-        a = np.eye(3)[int(np.argmin(np.abs(z)))]
-        x = np.cross(z, a)
-        x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    T = np.eye(4)
-    T[:3, 0], T[:3, 1], T[:3, 2], T[:3, 3] = x, y, z, origin
-    return T
-
-
-def _quat(R: FArray) -> FArray:
-    """Unit quaternion (w, x, y, z) of a rotation matrix (Shepperd's method)."""
-    t = np.trace(R)
-    if t > 0:
-        s = math.sqrt(t + 1.0) * 2
-        q = [0.25 * s, (R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s]
-    else:
-        i = int(np.argmax(np.diag(R)))
-        j, k = (i + 1) % 3, (i + 2) % 3
-        s = math.sqrt(1.0 + R[i, i] - R[j, j] - R[k, k]) * 2
-        q = [0.0] * 4
-        q[0] = (R[k, j] - R[j, k]) / s
-        q[1 + i] = 0.25 * s
-        q[1 + j] = (R[j, i] + R[i, j]) / s
-        q[1 + k] = (R[k, i] + R[i, k]) / s
-    qa = np.array(q)
-    out: FArray = qa / np.linalg.norm(qa)
-    return out
 
 
 def _comment_safe(text: str) -> str:
@@ -273,7 +211,7 @@ def ss_loop_example(k: int = 3, m: int = 4, seed: int = 0) -> tuple[FArray, FArr
     rng = np.random.default_rng(seed)
     c1, c2 = rng.uniform(-1, 1, 3), rng.uniform(-1, 1, 3)
     pts = np.vstack([np.tile(c1, (k, 1)), np.tile(c2, (m, 1))])
-    dirs = _unit(rng.normal(size=(k + m, 3)))
+    dirs = unit(rng.normal(size=(k + m, 3)), check=True)
     return pts, dirs
 
 
@@ -375,7 +313,7 @@ def _build(
             other_site = sites[nxt(j) - 1] if forward else sites[prv(j) - 1]
             last = idx == len(joint_seq) - 1
             nm = f"link{link}{suffix if last else ''}"
-            T = _frame(sites[j - 1], dirs[j - 1], other_site)
+            T = frame_on_axis(sites[j - 1], dirs[j - 1], other_site)
             b = _Body(link, nm, T, j, forward=forward)
             parent.children.append(b)
             bodies[nm] = b
@@ -500,7 +438,7 @@ def _build(
                     "site",
                     name=f"split{cut}_{side}",
                     pos=_fmt(local(bd, mid)),
-                    quat=_fmt(_quat(T[:3, :3])),
+                    quat=_fmt(quat_from_matrix(T[:3, :3])),
                     size=_fmt(0.6 * rad),
                     rgba="1 1 0 1",
                     group="4",
@@ -572,7 +510,7 @@ def _build(
         el = ET.SubElement(parent_el, "body", name=bd.name)
         if bd is not root:
             el.set("pos", _fmt(rel[:3, 3]))
-            el.set("quat", _fmt(_quat(rel[:3, :3])))
+            el.set("quat", _fmt(quat_from_matrix(rel[:3, :3])))
         if bd.joint is not None:
             j = bd.joint
             if kinds[j - 1] == "ball":
@@ -691,7 +629,7 @@ def loop_to_mjcf(
     sites = joint_sites(p, d, site_offset)
     legs: tuple[list[int], list[int]] | None = None
     if ee_link is not None:
-        fwd, bwd = leg_joints(n, ground_link, ee_link)
+        fwd, bwd = legs_from_ground(n, ground_link, ee_link)
         # links of each leg strictly between ground and ee: leg 1 links g+1..e-1, leg 2 e+1..g-1
         legs = (fwd[:-1], [(j - 2) % n + 1 for j in bwd[:-1]])
     return _build(
@@ -753,7 +691,7 @@ def rrrs_to_mjcf(
     # the ball's "axis" only orients its body frame: point it from the centre to hinge 1
     v = hp[0] - c
     v = v if np.linalg.norm(v) > 1e-9 else np.array([0.0, 0.0, 1.0])
-    p, d = _check_loop(np.vstack([hp, c]), np.vstack([hd, _unit(v)]))
+    p, d = _check_loop(np.vstack([hp, c]), np.vstack([hd, unit(v, check=True)]))
     sites = joint_sites(p, d, site_offset)
     sites[3] = c  # the ball is drawn at its centre
     cut = 3 if closure == "connect" else 2
@@ -785,7 +723,7 @@ class Export:
 
 
 def subject_mjcf(subject: Subject, ground: int | None = None, solver: SolverSettings | None = None) -> Export:
-    """The MJCF model of a resolved subject (:func:`overcon_cli.design.exports.resolve`).
+    """The MJCF model of a resolved subject (:func:`overcon_cli.design.subjects.resolve`).
 
     A loop is exported at its certified witness configuration, grounded at ``ground`` (default:
     the certified ground choice with the largest ee DoF; link ``n`` for a loop without an ee
@@ -799,7 +737,7 @@ def subject_mjcf(subject: Subject, ground: int | None = None, solver: SolverSett
     DomainError
         For a ground link that is not a link of the loop or is the ee link.
     """
-    from overcon_cli.design.exports import LoopSubject
+    from overcon_cli.design.subjects import LoopSubject
 
     if isinstance(subject, LoopSubject):
         pts, dirs = subject.geometry()

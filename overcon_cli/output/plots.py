@@ -32,6 +32,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from numpy.typing import NDArray
 
+from overcon_cli.kinematics.se3 import wrap_deg
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
@@ -170,10 +172,6 @@ def _ticks(x: FArray, step: float) -> FArray:
     return out
 
 
-def _wrap180(deg: float) -> float:
-    return (deg + 180.0) % 360.0 - 180.0
-
-
 def _panel_row(axes: Sequence[Axes], tr: Any, show_labels: bool) -> None:
     x = np.degrees(np.asarray(tr.alpha13, dtype=float))
     closed_any = np.zeros(len(x), bool)
@@ -201,10 +199,11 @@ def _panel_row(axes: Sequence[Axes], tr: Any, show_labels: bool) -> None:
         axr.semilogy(x, res, color=col, lw=1.2, label=f"branch {bi + 1}")
     asm = _assemblies(tr)
     for a13, a35, a57 in asm:
-        ax35.plot([_wrap180(a13) if x.min() < 0 else a13 % 360], [_wrap180(a35)], "D", color="k", ms=6)
-        ax57.plot([_wrap180(a13) if x.min() < 0 else a13 % 360], [_wrap180(a57)], "D", color="k", ms=6)
+        at = float(wrap_deg(a13)) if x.min() < 0 else a13 % 360
+        ax35.plot([at], [float(wrap_deg(a35))], "D", color="k", ms=6)
+        ax57.plot([at], [float(wrap_deg(a57))], "D", color="k", ms=6)
         for ax in axes:
-            ax.axvline(_wrap180(a13) if x.min() < 0 else a13 % 360, color="k", lw=0.6, ls=":")
+            ax.axvline(at, color="k", lw=0.6, ls=":")
     if not drawn:
         for ax in (ax35, ax57):
             ax.set_ylim(-180, 180)

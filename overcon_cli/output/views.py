@@ -16,7 +16,8 @@ from overcon_cli.output.report import Column, Report, Table
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog
-    from overcon_cli.design.catalogue import Catalogue, Certification
+    from overcon_cli.design.certification import Certification
+    from overcon_cli.design.certified import Catalogue
     from overcon_cli.design.compare import Comparison
     from overcon_cli.design.enumeration import Bonding, Enumeration
     from overcon_cli.design.rrrs_check import CheckResult

@@ -13,8 +13,8 @@ import pytest
 import yaml
 
 from overcon_cli.cli import cli
-from overcon_cli.design.exports import resolve
 from overcon_cli.design.rrrs_check import synthesize
+from overcon_cli.design.subjects import resolve
 from overcon_cli.kinematics.rrrs import RRRSParams
 from overcon_cli.model.chain import is_isomorphic
 from overcon_cli.output.graphs import read_graph
@@ -214,7 +214,7 @@ def test_help_stays_light() -> None:
     code = (
         "import sys\n"
         "from overcon_cli.cli import cli\n"
-        "heavy = ['matplotlib', 'mujoco', 'overcon_cli.design.exports', 'overcon_cli.output.mjcf',\n"
+        "heavy = ['matplotlib', 'mujoco', 'overcon_cli.design.subjects', 'overcon_cli.output.mjcf',\n"
         "         'overcon_cli.output.animate', 'overcon_cli.output.draw']\n"
         "print([m for m in heavy if m in sys.modules])\n"
     )

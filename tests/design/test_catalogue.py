@@ -5,10 +5,11 @@ from collections import Counter, defaultdict
 import numpy as np
 import pytest
 
-from overcon_cli.design.catalogue import build_catalogue
+from overcon_cli.design.certified import build_catalogue
 from overcon_cli.design.compare import compare_with_paper
 from overcon_cli.design.enumeration import enumerate_bondings
-from overcon_cli.kinematics.certify import from_witness, legs
+from overcon_cli.kinematics.certify import from_witness
+from overcon_cli.kinematics.se3 import legs
 from tests.support import witness_oracle as oracle
 
 
@@ -138,7 +139,7 @@ def test_structural_groups_certify_as_structures(cat):
 def test_a_bounded_two_dof_motion_certifies(cat):
     """Geometry 18 of sg4-M2-P4P3: the 2-DoF motion keeps every joint within 0.34 rad. The path
     that does not come back runs 10 rad of closed, rank-5 motion: bounded, and certified."""
-    from overcon_cli.design.catalogue import _shape_key, stable_hash
+    from overcon_cli.design.certification import _shape_key, stable_hash
     from overcon_cli.kinematics.certify import certify
     from overcon_cli.kinematics.relations import build
 

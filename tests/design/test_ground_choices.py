@@ -1,9 +1,9 @@
 """Ground choices of certified bondings: one per orbit of the ee-fixing symmetries, and
-leg redundancy as the dependence of the leg's screws (design/catalogue.py)."""
+leg redundancy as the dependence of the leg's screws (design/certification.py)."""
 
 import numpy as np
 
-from overcon_cli.kinematics.certify import legs
+from overcon_cli.kinematics.se3 import legs
 
 
 def test_ground_links_are_reduced_by_the_mirror_through_the_ee_link(catalogue):

@@ -3,7 +3,7 @@ import pytest
 
 from overcon_cli.kinematics import relations
 from overcon_cli.kinematics.certify import certify, to_witness
-from overcon_cli.kinematics.screws import unit
+from overcon_cli.kinematics.se3 import unit
 from overcon_cli.model.errors import NotConstructible
 from overcon_cli.model.loop import Loop
 from tests.support import witness_oracle as oracle

@@ -8,8 +8,8 @@ from typing import TYPE_CHECKING
 
 import pytest
 
-from overcon_cli.design.exports import resolve, rrrs_graph
-from overcon_cli.model.chain import graph_loop, is_isomorphic
+from overcon_cli.design.subjects import resolve
+from overcon_cli.model.chain import graph_loop, is_isomorphic, rrrs_graph
 from overcon_cli.model.errors import OutputError
 from overcon_cli.output.graphs import GRAPH_FORMATS, graph_text, read_graph, write_graph
 

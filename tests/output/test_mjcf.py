@@ -31,11 +31,12 @@ import yaml
 
 mujoco = pytest.importorskip("mujoco")
 
-from overcon_cli.design.exports import LoopSubject, RRRSSubject, resolve
 from overcon_cli.design.rrrs_check import synthesize
+from overcon_cli.design.subjects import LoopSubject, RRRSSubject, resolve
 from overcon_cli.kinematics.certify import from_witness
 from overcon_cli.kinematics.rrrs import RRRSParams
-from overcon_cli.output.mjcf import leg_joints, loop_to_mjcf, subject_mjcf
+from overcon_cli.kinematics.se3 import legs_from_ground as leg_joints
+from overcon_cli.output.mjcf import loop_to_mjcf, subject_mjcf
 from tests.output.mockgeo import follow, ps_loop, ss_loop
 from tests.output.simcheck import closure_violation, drive
 

@@ -22,6 +22,7 @@ from overcon_cli.kinematics.rrrs.params import (
     RRRSParams,
     U,
 )
+from overcon_cli.kinematics.se3 import wrap_angle, wrap_pi
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -334,7 +335,7 @@ class TrigPoly:
         )
         ext = _roots_degree2(d) if (d.c2.v or d.s2.v) else _roots_degree1(d.c0.v, d.c1.v, d.s1.v, 0.0)
         ext = ext[np.abs(f(ext)) <= band]
-        return np.sort(_wrap(np.concatenate([cand, ext])))
+        return np.sort(wrap_pi(np.concatenate([cand, ext])))
 
 
 def _roots_degree2(f: TrigPoly) -> FloatArray:
@@ -369,16 +370,6 @@ def _roots_degree1(c0: float, c1: float, s1: float, band: float) -> FloatArray:
         return np.array([g + math.pi if c0 > 0 else g])
     a = math.acos(-c0 / rho)
     return np.array([g - a, g + a])
-
-
-def _wrap(x: FloatArray) -> FloatArray:
-    """Angles into (-pi, pi]."""
-    y = np.mod(x + math.pi, TWO_PI) - math.pi
-    return np.asarray(np.where(y <= -math.pi, y + TWO_PI, y))
-
-
-def _wrap1(x: float) -> float:
-    return float(_wrap(np.array([x]))[0])
 
 
 def _p_poly(t: Terms) -> TrigPoly:
@@ -623,7 +614,7 @@ class Arc:
         >>> Arc(0.0, math.pi / 2).interior(2).round(6).tolist()
         [0.392699, 1.178097]
         """
-        return _wrap(self.start + self.length * (np.arange(n) + 0.5) / n)
+        return wrap_pi(self.start + self.length * (np.arange(n) + 0.5) / n)
 
     def degrees(self) -> list[tuple[float, float]]:
         """As intervals of degrees within [-180, 180], split at 180.
@@ -688,9 +679,9 @@ def _arcs_within(X: TrigPoly, xmax: Bounded, phi: float) -> ClosureSet:
     if hi < -1.0 - tol or lo > 1.0 + tol:
         return ClosureSet(())
     if abs(hi + 1.0) <= tol:  # touches from outside: one point
-        return ClosureSet((Arc(_wrap1(g + math.pi), 0.0),))
+        return ClosureSet((Arc(wrap_angle(g + math.pi), 0.0),))
     if abs(lo - 1.0) <= tol:
-        return ClosureSet((Arc(_wrap1(g), 0.0),))
+        return ClosureSet((Arc(wrap_angle(g), 0.0),))
     tang: list[float] = []
     if hi >= 1.0 - tol:
         a = 0.0
@@ -702,19 +693,19 @@ def _arcs_within(X: TrigPoly, xmax: Bounded, phi: float) -> ClosureSet:
         tang += [g + math.pi] if lo >= -1.0 - tol else []
     else:
         b = math.acos(lo)
-    tangencies = tuple(_wrap1(x) for x in tang)
+    tangencies = tuple(wrap_angle(x) for x in tang)
     if a == 0.0 and b == math.pi:
         return ClosureSet((Arc(-math.pi, TWO_PI),), (), tangencies)
     arcs: tuple[Arc, ...]
     folds: tuple[float, ...]
     if a == 0.0:
-        arcs, folds = (Arc(_wrap1(g - b), 2 * b),), (g - b, g + b)
+        arcs, folds = (Arc(wrap_angle(g - b), 2 * b),), (g - b, g + b)
     elif b == math.pi:
-        arcs, folds = (Arc(_wrap1(g + a), TWO_PI - 2 * a),), (g + a, g - a)
+        arcs, folds = (Arc(wrap_angle(g + a), TWO_PI - 2 * a),), (g + a, g - a)
     else:
-        arcs = (Arc(_wrap1(g + a), b - a), Arc(_wrap1(g - b), b - a))
+        arcs = (Arc(wrap_angle(g + a), b - a), Arc(wrap_angle(g - b), b - a))
         folds = (g + a, g + b, g - a, g - b)
-    return ClosureSet(arcs, tuple(sorted(_wrap1(x) for x in folds)), tangencies)
+    return ClosureSet(arcs, tuple(sorted(wrap_angle(x) for x in folds)), tangencies)
 
 
 def _labels(cs: ClosureSet, k: int, th: FloatArray) -> NDArray[np.int_]:

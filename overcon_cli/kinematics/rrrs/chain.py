@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from overcon_cli.kinematics.rrrs.algebra import Structure, _p_poly, _q_poly, _wrap, structure
+from overcon_cli.kinematics.rrrs.algebra import Structure, _p_poly, _q_poly, structure
 from overcon_cli.kinematics.rrrs.params import (
     AMBIGUOUS,
     GN_STEPS,
@@ -19,6 +19,7 @@ from overcon_cli.kinematics.rrrs.params import (
     U,
     Vec,
 )
+from overcon_cli.kinematics.se3 import wrap_pi
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -145,7 +146,7 @@ def _gauss_newton(
         det = a * c - b * b
         a35 = a35 - (c * g1 - b * g2) / det
         a57 = a57 - (a * g2 - b * g1) / det
-    return _wrap(a35), _wrap(a57)
+    return wrap_pi(a35), wrap_pi(a57)
 
 
 def unit_vectors(p: RRRSParams, alpha13: FloatArray, alpha35: FloatArray, alpha57: FloatArray) -> list[Vec]:
@@ -327,8 +328,8 @@ def _select(
             if good[:, i].sum() <= 1:
                 continue
             prev = (i - 1) % n
-            d = np.abs(_wrap(a35[:, i] - a35[pick[prev], prev])) + np.abs(
-                _wrap(a57[:, i] - a57[pick[prev], prev])
+            d = np.abs(wrap_pi(a35[:, i] - a35[pick[prev], prev])) + np.abs(
+                wrap_pi(a57[:, i] - a57[pick[prev], prev])
             )
             d = np.where(good[:, i], d, np.inf)
             pick[i] = int(np.argmin(d))
@@ -344,3 +345,24 @@ def _link_residual(p: RRRSParams, g: _Geo, T: Vec, a35: FloatArray, a57: FloatAr
     W, _ = _w(p, g, np.cos(a57), np.sin(a57))
     V = _rot_u(g, W, np.cos(a35), np.sin(a35))
     return np.asarray((V[0] - T[0]) ** 2 + (V[1] - T[1]) ** 2 + (V[2] - T[2]) ** 2)
+
+
+def hinge_axes(
+    p: RRRSParams, a13: float, a35: float, a57: float
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Hinge points (3, 3), hinge directions (3, 3) and ball centre (3,) at the given angles (rad).
+
+    The hinge points are the feet of the common normals (``a13 e2``, ``a13 e2 + a24 e3``,
+    ``a13 e2 + a24 e3 + a35 e4 + a46 e5``), so the link segments between them are the links.
+    """
+    e3, e4, e5, e6, _ = (
+        np.array([float(c[0]) for c in v])
+        for v in unit_vectors(p, np.array([a13]), np.array([a35]), np.array([a57]))
+    )
+    e2 = np.array([0.0, 0.0, 1.0])
+    h1 = p.a13 * e2
+    h2 = h1 + p.a24 * e3
+    h3 = h2 + p.a35 * e4 + p.a46 * e5
+    hp = np.vstack([h1, h2, h3])
+    hd = np.vstack([e2, e4, e6])
+    return hp, hd, np.array([p.xc, p.yc, p.zc])

@@ -95,8 +95,6 @@ from overcon_cli.kinematics.rrrs.algebra import (
     Structure,
     _arcs_within,
     _labels,
-    _wrap,
-    _wrap1,
     structure,
 )
 from overcon_cli.kinematics.rrrs.chain import (
@@ -127,6 +125,7 @@ from overcon_cli.kinematics.rrrs.params import (
     RRRSParams,
     U,
 )
+from overcon_cli.kinematics.se3 import wrap_angle, wrap_pi
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -366,7 +365,7 @@ def _unwrapped_range(x: FloatArray) -> tuple[float, float]:
     """``[lo, hi]`` of the unwrapped angle, shifted by whole turns so that ``lo`` is in (-pi, pi]."""
     y = np.unwrap(x)
     lo, hi = float(y.min()), float(y.max())
-    shift = lo - _wrap1(lo)
+    shift = lo - wrap_angle(lo)
     return lo - shift, hi - shift
 
 
@@ -408,7 +407,7 @@ def _data_noise(
         b35, b57 = branch_angles(q, pts, labels, sq)
         for k, a, b in (("alpha35", a35, b35), ("alpha57", a57, b57)):
             if k in noise:
-                noise[k] = max(noise[k], float(np.max(np.abs(_wrap(b - a)))))
+                noise[k] = max(noise[k], float(np.max(np.abs(wrap_pi(b - a)))))
     return noise if used else dict.fromkeys(keys, math.inf)
 
 
@@ -629,7 +628,7 @@ def _refine_assembly(
             best, best_res = x.copy(), res
         if float(np.max(np.abs(step))) < 1e-15 or best_res == 0.0:
             break
-    return _wrap1(float(best[0])), _wrap1(float(best[1])), _wrap1(float(best[2])), best_res
+    return wrap_angle(float(best[0])), wrap_angle(float(best[1])), wrap_angle(float(best[2])), best_res
 
 
 def _assembly_candidates(st: Structure, cs: ClosureSet) -> list[float]:
@@ -638,7 +637,7 @@ def _assembly_candidates(st: Structure, cs: ClosureSet) -> list[float]:
     if not st.identity:
         poly = next(c for c in st.conditions if not c.identically_zero())
         pts += [float(x) + st.phi for x in poly.roots()]
-    return [_wrap1(x) for x in pts]
+    return [wrap_angle(x) for x in pts]
 
 
 def _assemblies(p: RRRSParams, st: Structure, cs: ClosureSet, tol: float) -> list[tuple[float, float, float]]:
@@ -652,9 +651,9 @@ def _assemblies(p: RRRSParams, st: Structure, cs: ClosureSet, tol: float) -> lis
             if x[3] > tol:
                 continue
             if any(
-                abs(_wrap1(x[0] - f[0])) < 1e-7
-                and abs(_wrap1(x[1] - f[1])) < 1e-5
-                and abs(_wrap1(x[2] - f[2])) < 1e-5
+                abs(wrap_angle(x[0] - f[0])) < 1e-7
+                and abs(wrap_angle(x[1] - f[1])) < 1e-5
+                and abs(wrap_angle(x[2] - f[2])) < 1e-5
                 for f in found
             ):
                 continue
@@ -677,8 +676,8 @@ def _merge_unresolved(
     band = MERGE_FACTOR * poly.error
 
     def same(a: tuple[float, float, float], b: tuple[float, float, float]) -> bool:
-        d = _wrap1(b[0] - a[0])
-        if abs(_wrap1(b[1] - a[1])) > 1e-2 or abs(_wrap1(b[2] - a[2])) > 1e-2 or abs(d) > 0.1:
+        d = wrap_angle(b[0] - a[0])
+        if abs(wrap_angle(b[1] - a[1])) > 1e-2 or abs(wrap_angle(b[2] - a[2])) > 1e-2 or abs(d) > 0.1:
             return False
         psi = a[0] - st.phi + d * np.linspace(0.0, 1.0, 17)
         return bool(np.all(np.abs(poly(psi)) <= band))

@@ -3,7 +3,7 @@
 * An id of a bonding, a structural group (``sg-N``) or a Table 9 example (``ex-9.N``) gives a
   :class:`LoopSubject`: its tagged loop graph with the graph attributes (id, mobility, ee link,
   conditions in the DH and the paper's convention, notation, relation, certified), its certified
-  witness geometry (:func:`~overcon_cli.design.catalogue.certify_loop` with the seed) and closed
+  witness geometry (:func:`~overcon_cli.design.certification.certify_loop` with the seed) and closed
   configurations along its motion, followed by continuation from the witness.
 * A ``params.yaml`` file gives an :class:`RRRSSubject`: the linkage of Fig. 2 with its hinge axes
   and ball centre at a closed configuration and closed configurations along its motion. The
@@ -26,23 +26,23 @@ to hinge 1) is the ground.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from overcon_cli.design.catalogue import Certification, GroundChoice, certify_bonding
+from overcon_cli.design.certification import Certification, GroundChoice, certify_bonding
 from overcon_cli.design.lookup import find
 from overcon_cli.design.verification import select_jobs
 from overcon_cli.kinematics.certify import from_witness
-from overcon_cli.kinematics.certify import legs as loop_legs
-from overcon_cli.kinematics.continuation import StepControl, follow_path
+from overcon_cli.kinematics.motion import axes_at, loop_motion, there_and_back
 from overcon_cli.kinematics.rrrs import solve
-from overcon_cli.kinematics.rrrs.chain import closure_residual, unit_vectors
-from overcon_cli.kinematics.screws import Array, closure_and_jacobian, rank_and_kernel, twists, unit
-from overcon_cli.model.chain import loop_graph
+from overcon_cli.kinematics.rrrs.chain import closure_residual, hinge_axes
+from overcon_cli.kinematics.rrrs.walk import walk
+from overcon_cli.kinematics.se3 import Array
+from overcon_cli.kinematics.se3 import legs as loop_legs
+from overcon_cli.model.chain import loop_graph, rrrs_graph
 from overcon_cli.model.errors import DomainError, NotConstructible, one_line
 
 if TYPE_CHECKING:
@@ -59,12 +59,8 @@ __all__ = [
     "LoopSubject",
     "RRRSSubject",
     "Subject",
-    "axes_at",
     "is_params_file",
-    "loop_motion",
     "resolve",
-    "rrrs_axes",
-    "rrrs_graph",
 ]
 
 DEFAULT_FRAMES = 40
@@ -72,8 +68,6 @@ DEFAULT_FRAMES = 40
 PARAMS_SUFFIXES = (".yaml", ".yml")
 RRRS_SAMPLES = 720
 """alpha13 samples (0.5 degree) of the RRRS closure the frames are taken from."""
-REACH_RAD = 1.0
-"""How far (largest joint turn, rad) a loop's motion is followed from its witness: the certified path."""
 
 
 def is_params_file(target: str) -> bool:
@@ -82,113 +76,6 @@ def is_params_file(target: str) -> bool:
 
 
 # ----------------------------------------------------------------------------- loops
-
-
-def _exp(xi: Array, t: float) -> Array:
-    """4x4 rigid motion of the unit revolute twist ``xi = (w, p x w)`` by angle ``t``."""
-    w, v = xi[:3], xi[3:]
-    W = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
-    R = np.eye(3) + math.sin(t) * W + (1.0 - math.cos(t)) * (W @ W)
-    q = np.cross(w, v)  # the point of the axis nearest the origin
-    T = np.eye(4)
-    T[:3, :3], T[:3, 3] = R, q - R @ q
-    return T
-
-
-def axes_at(points: Array, dirs: Array, th: Array, ground: int | None = None) -> tuple[Array, Array]:
-    """The witness axes carried to the closed configuration ``th``, seen from the ground link.
-
-    Joint ``i``'s point and direction move with ``exp(xi_1 th_1) ... exp(xi_{i-1} th_{i-1})`` (the
-    pose of link ``i - 1``; link ``n`` is the base). With ``ground`` everything is re-expressed in
-    that link's frame, so the ground link keeps its witness pose. Unlike
-    :func:`~overcon_cli.kinematics.certify.moved_axes` the given points move with their links
-    (they are not replaced by the points nearest the origin), so links keep their shape.
-    """
-    p = np.asarray(points, dtype=float)
-    d = unit(np.asarray(dirs, dtype=float))
-    n = len(p)
-    xis = twists(p, d)
-    poses = [np.eye(4)]
-    for i in range(n):
-        poses.append(poses[-1] @ _exp(xis[i], float(th[i])))
-    G = np.eye(4) if ground is None or ground % n == 0 else np.linalg.inv(poses[ground])
-    out_p, out_d = np.empty_like(p), np.empty_like(d)
-    for i in range(n):
-        T = G @ poses[i]
-        out_p[i] = T[:3, :3] @ p[i] + T[:3, 3]
-        out_d[i] = T[:3, :3] @ d[i]
-    return out_p, out_d
-
-
-def _first_tangent(K: Array, motors: tuple[int, int] | None) -> Array:
-    """The kernel direction that turns the first motor most with the second one held."""
-    if motors is not None:
-        r1, r2 = K[motors[0] - 1], K[motors[1] - 1]
-        c = r1 - (r1 @ r2) / (r2 @ r2) * r2 if float(r2 @ r2) > 1e-12 else r1
-        if float(np.linalg.norm(c)) > 1e-6:
-            out: Array = K @ (c / np.linalg.norm(c))
-            return out
-    out = K[:, 0]
-    return out
-
-
-def loop_motion(
-    points: Array,
-    dirs: Array,
-    steps: int,
-    motors: tuple[int, int] | None = None,
-    reach: float = REACH_RAD,
-) -> list[Array]:
-    """Closed configurations from the witness (``th = 0``) along the motion, ``steps`` + 1 at most.
-
-    The motion starts along the kernel direction that turns ``motors[0]`` with ``motors[1]`` held
-    (else the first kernel direction) and is followed in ``steps`` equal pieces by
-    :func:`~overcon_cli.kinematics.continuation.follow_path` until some joint has turned ``reach``;
-    when it stops early the other way is tried and the longer run kept.
-    """
-    xis = twists(np.asarray(points, dtype=float), unit(np.asarray(dirs, dtype=float)))
-    n = len(xis)
-    th0 = np.zeros(n)
-    rank0, K = rank_and_kernel(closure_and_jacobian(xis, th0)[1])
-    if K.shape[1] == 0 or steps < 1:
-        return [th0]
-    t0 = _first_tangent(K, motors)
-    seg = reach / steps
-    control = StepControl(h0=min(0.05, seg), h_max=max(seg, 1e-3), target_rad=seg)
-    best: list[Array] = []
-    for sign in (1.0, -1.0):
-        run, th, t = [th0], th0, sign * t0
-        for _ in range(4 * steps):
-            p = follow_path(xis, th, t, rank0, control)
-            if not p.ok:
-                break
-            new = np.asarray(p.samples[-1], dtype=float)
-            _, Kn = rank_and_kernel(closure_and_jacobian(xis, new)[1])
-            moved = Kn @ (Kn.T @ (new - th))
-            if float(np.linalg.norm(moved)) < 1e-12:
-                break
-            th, t = new, unit(moved)
-            run.append(th)
-            if float(np.abs(th - th0).max()) >= reach - 1e-9:
-                break
-        if len(run) > len(best):
-            best = run
-        if float(np.abs(best[-1] - th0).max()) >= reach - 1e-9:
-            break
-    return best
-
-
-def _there_and_back(frames: int, length: int) -> list[int]:
-    """``frames`` indices into a path of ``length`` points: out to its end and back, evenly.
-
-    >>> _there_and_back(6, 4)
-    [0, 1, 2, 3, 2, 1]
-    """
-    out = []
-    for i in range(frames):
-        t = 2.0 * i / frames
-        out.append(round((t if t <= 1.0 else 2.0 - t) * (length - 1)))
-    return out
 
 
 @dataclass(frozen=True)
@@ -316,7 +203,7 @@ class LoopSubject:
         path = loop_motion(pts, dirs, max(2, frames), motors)
         if len(path) < 2:
             raise DomainError(f"{self.id}: the motion could not be followed from the witness")
-        return [path[i] for i in _there_and_back(max(2, frames), len(path))]
+        return [path[i] for i in there_and_back(max(2, frames), len(path))]
 
     def frames(self, frames: int, ground: int | None = None) -> list[tuple[Array, Array]]:
         """The axes (points, directions) at :meth:`configurations`, in the ground link's frame."""
@@ -326,43 +213,6 @@ class LoopSubject:
 
 
 # ----------------------------------------------------------------------------- RRRS
-
-
-def rrrs_axes(p: RRRSParams, a13: float, a35: float, a57: float) -> tuple[Array, Array, Array]:
-    """Hinge points (3, 3), hinge directions (3, 3) and ball centre (3,) at the given angles (rad).
-
-    The hinge points are the feet of the common normals (``a13 e2``, ``a13 e2 + a24 e3``,
-    ``a13 e2 + a24 e3 + a35 e4 + a46 e5``), so the link segments between them are the links.
-    """
-    e3, e4, e5, e6, _ = (
-        np.array([float(c[0]) for c in v])
-        for v in unit_vectors(p, np.array([a13]), np.array([a35]), np.array([a57]))
-    )
-    e2 = np.array([0.0, 0.0, 1.0])
-    h1 = p.a13 * e2
-    h2 = h1 + p.a24 * e3
-    h3 = h2 + p.a35 * e4 + p.a46 * e5
-    hp = np.vstack([h1, h2, h3])
-    hd = np.vstack([e2, e4, e6])
-    return hp, hd, np.array([p.xc, p.yc, p.zc])
-
-
-def rrrs_graph(name: str, attrs: dict[str, Any] | None = None) -> nx.Graph:
-    """The graph of an RRRS linkage: links 1-4 (4 = ground), hinges 1-3 (``R``), ball 4 (``SPH``)."""
-    import networkx as nx
-
-    g = nx.Graph(id=name, n=4, **dict(attrs or {}))
-    for link in range(1, 5):
-        g.add_node(link, role="ground" if link == 4 else "link", junction="", joints=[link, link % 4 + 1])
-    for j in range(1, 5):
-        a, b = (j - 2) % 4 + 1, j
-        g.add_edge(a, b, joint=j, kind="SPH" if j == 4 else "R", block=0 if j < 4 else 1)
-    return g
-
-
-def _wrapped(a: Array) -> Array:
-    out: Array = np.abs(np.angle(np.exp(1j * a)))
-    return out
 
 
 @dataclass(frozen=True)
@@ -390,7 +240,7 @@ class RRRSSubject:
 
     def geometry(self) -> tuple[Array, Array, Array]:
         """Hinge points, hinge directions and ball centre at :meth:`configuration`."""
-        return rrrs_axes(self.params, *self.configuration())
+        return hinge_axes(self.params, *self.configuration())
 
     def residual(self) -> float:
         """Closure residual of Eq. (8) at :meth:`configuration`, relative to the link scale."""
@@ -414,8 +264,8 @@ class RRRSSubject:
         if self.periodic:
             idx = [(self.start + round(i * k / frames)) % k for i in range(frames)]
         else:
-            idx = _there_and_back(frames, k)
-        return [rrrs_axes(self.params, *map(float, self.walk[i])) for i in idx]
+            idx = there_and_back(frames, k)
+        return [hinge_axes(self.params, *map(float, self.walk[i])) for i in idx]
 
     def graph(self) -> nx.Graph:
         """The tagged graph of the linkage with its parameters and verdict as graph attributes."""
@@ -433,55 +283,6 @@ class RRRSSubject:
         return rrrs_graph(self.id, attrs)
 
 
-def _walk(c: Closure) -> tuple[Array, int, bool]:
-    """alpha13, alpha35, alpha57 along the first moving branch, continued across branches.
-
-    At every sample the closed solution (of any branch) nearest the previous one is taken, so a
-    motion that passes from one branch to the other stays one curve. Returns the walk, the index
-    of the configuration to export and whether the walk is a full turn.
-    """
-    th = np.asarray(c.alpha13, dtype=float)
-    k = len(th)
-    moving = [b for b in c.branches if b.genuine] or [b for b in c.branches if b.motion]
-    if not moving:
-        if not c.assemblies:
-            raise DomainError(f"{c.params.name or 'the linkage'}: {c.verdict}: {one_line(c.reason, 200)}")
-        a = np.radians(np.asarray(c.assemblies[0], dtype=float))
-        return a.reshape(1, 3), 0, False
-    first = moving[0]
-    closed = np.zeros(k, bool)
-    for b in c.branches:
-        closed |= np.asarray(b.closed, bool)
-    ok = np.asarray(first.closed, bool)
-    periodic = bool(closed.all())
-    if periodic:
-        i0 = int(np.flatnonzero(ok)[0])
-        order = [(i0 + j) % k for j in range(k)]
-    else:  # the closed run containing the first closed sample of the branch, whole
-        i0 = int(np.flatnonzero(ok)[0])
-        lo = i0
-        while closed[(lo - 1) % k] and (lo - 1) % k != i0:
-            lo -= 1
-        order = []
-        j = lo
-        while closed[j % k] and len(order) < k:
-            order.append(j % k)
-            j += 1
-    prev = np.array([first.alpha35[order[0]], first.alpha57[order[0]]])
-    if not ok[order[0]]:
-        prev = np.array([first.alpha35[i0], first.alpha57[i0]])
-    rows = []
-    for i in order:
-        cands = [np.array([b.alpha35[i], b.alpha57[i]]) for b in c.branches if b.closed[i]]
-        best = min(cands, key=lambda v: float(_wrapped(v - prev).sum()))
-        rows.append((th[i], best[0], best[1]))
-        prev = best
-    walk = np.asarray(rows, dtype=float)
-    if periodic:
-        return walk, 0, True
-    return walk, len(walk) // 2, False  # the middle of a limited run: room to move both ways
-
-
 def _rrrs_subject(catalog: Catalog, target: str) -> RRRSSubject:
     from overcon_cli.data.params import load_params
     from overcon_cli.design.rrrs_check import member_of
@@ -489,11 +290,11 @@ def _rrrs_subject(catalog: Catalog, target: str) -> RRRSSubject:
     p = load_params(target)
     c = solve(p, samples=RRRS_SAMPLES)
     try:
-        walk, start, periodic = _walk(c)
+        path, start, periodic = walk(c)
     except DomainError as exc:
         raise DomainError(f"{one_line(target, 160)}: {exc}") from None
     fams = member_of(catalog, p) if c.verdict == "mobile" else ()
-    return RRRSSubject(p.name or Path(target).stem, target, p, c, walk, start, periodic, tuple(fams))
+    return RRRSSubject(p.name or Path(target).stem, target, p, c, path, start, periodic, tuple(fams))
 
 
 # ----------------------------------------------------------------------------- resolve
