@@ -84,6 +84,7 @@ def test_enumerate_json_carries_certification_and_ee_dof(runner):
     assert d["ee_full"]["4"] == {"bondings": 32, "ee_full": 20}
 
 
+@pytest.mark.slow
 def test_linear_angular_listing_and_uncertified_reasons(runner):
     d = json.loads(
         runner.invoke(cli, ["enumerate", "--conditions", "linear-angular", "--format", "json"]).stdout

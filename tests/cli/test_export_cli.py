@@ -119,6 +119,7 @@ def test_draw(runner, tmp_path: Path) -> None:
     assert "ground link 6" in res.stderr  # the default: the ground with the largest ee DoF
 
 
+@pytest.mark.slow
 def test_animate_bonding_and_rrrs(runner, tmp_path: Path, params) -> None:
     from PIL import Image
 

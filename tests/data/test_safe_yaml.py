@@ -12,7 +12,7 @@ import pickle
 import socket
 import sys
 import threading
-import time
+import tracemalloc
 import unicodedata
 from pathlib import Path
 from typing import Any
@@ -33,14 +33,13 @@ from overcon_cli.data.safe_yaml import (
 from overcon_cli.model import errors
 from overcon_cli.model.errors import InputError as InputFileError
 from overcon_cli.model.errors import escape_for_line, short_repr
+from tests.conftest import examples
 
 LOADERS = [pytest.param(False, id="python")]
 if StrictCSafeLoader is not None:
     LOADERS.append(pytest.param(True, id="libyaml"))
 FUZZ = settings(
-    max_examples=150,
-    deadline=None,
-    database=None,
+    max_examples=examples(150),
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
 
@@ -115,15 +114,43 @@ def test_escape_truncates_with_ellipsis() -> None:
         escape_for_line("x", 0)
 
 
+class CountingStr(str):
+    """A string that counts the characters read through it (iteration) and whole-string scans
+    (``isprintable``, ``translate``, ``encode``, ``replace``): the work of a caller, without a clock."""
+
+    def __new__(cls, value: str) -> CountingStr:
+        obj = super().__new__(cls, value)
+        obj.read = 0
+        obj.scans = 0
+        return obj
+
+    def __iter__(self):  # type: ignore[override]
+        for ch in super().__iter__():
+            self.read += 1
+            yield ch
+
+    def _scan(name: str):  # type: ignore[misc]
+        def method(self, *args: Any, **kw: Any) -> Any:
+            self.scans += 1
+            return getattr(str, name)(self, *args, **kw)
+
+        return method
+
+    isprintable = _scan("isprintable")
+    translate = _scan("translate")
+    encode = _scan("encode")
+    replace = _scan("replace")
+
+
 def test_escape_cost_bounded_by_limit() -> None:
-    big = "y" * 50_000_000
-    t = time.perf_counter()
+    """A 50 MB string is read for at most ``limit + 1`` characters and never scanned whole."""
+    big = CountingStr("y" * 50_000_000)
     assert escape_for_line(big, 60) == "y" * 59 + "…"
-    assert time.perf_counter() - t < 0.05
+    assert big.read <= 61 and big.scans == 0, (big.read, big.scans)
 
 
 @given(st.text(alphabet=st.characters(codec=None), max_size=200), st.integers(1, 100))
-@settings(max_examples=300, deadline=None, database=None)
+@settings(max_examples=examples(300))
 def test_escape_property(text: str, limit: int) -> None:
     out = escape_for_line(text, limit)
     assert len(out) <= limit
@@ -146,7 +173,7 @@ def test_short_repr() -> None:
 
 
 @given(st.text(max_size=300), st.one_of(st.none(), st.text(max_size=300)), st.text(max_size=600))
-@settings(max_examples=200, deadline=None, database=None)
+@settings(max_examples=examples(200))
 def test_error_message_is_one_line(path: str, key: str | None, reason: str) -> None:
     err = InputFileError(path, key, reason)
     assert_one_line(str(err))
@@ -262,10 +289,14 @@ def test_size_limit(tmp_path: Path) -> None:
     big = tmp_path / "big.yaml"
     with open(big, "wb") as fh:  # sparse 3 GiB: refused by its size, never read
         fh.truncate(3 << 30)
-    t = time.perf_counter()
-    with pytest.raises(InputFileError, match=r"too large \(3 MiB|too large \(3221225472|too large"):
-        read_document(big)
-    assert time.perf_counter() - t < 0.1
+    tracemalloc.start()
+    try:
+        with pytest.raises(InputFileError, match=r"too large \(3 MiB|too large \(3221225472|too large"):
+            read_document(big)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 1 << 20, peak  # refused by its size: not a byte of the 3 GiB was read
 
 
 def test_reads_at_most_limit_plus_one() -> None:
@@ -357,9 +388,14 @@ def test_anchors_and_aliases(fast: bool) -> None:
     for i in range(1, 10):
         prev, cur = chr(ord("a") + i - 1), chr(ord("a") + i)
         bomb.append(f"{cur}: &{cur} [" + ",".join([f"*{prev}"] * 9) + "]")
-    t = time.perf_counter()
-    err = refused("\n".join(bomb) + "\nname: *j\n", fast)
-    assert time.perf_counter() - t < 0.2 and len(str(err)) < 200
+    tracemalloc.start()
+    try:
+        err = refused("\n".join(bomb) + "\nname: *j\n", fast)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert len(str(err)) < 200
+    assert peak < 4 << 20, peak  # never expanded (9**10 strings would not fit in memory)
 
 
 @pytest.mark.parametrize("fast", LOADERS)
@@ -405,9 +441,7 @@ def test_deep_nesting_never_recurses(fast: bool, shape: str) -> None:
     limit = sys.getrecursionlimit()
     sys.setrecursionlimit(200)  # a recursive composer would fail at once
     try:
-        t = time.perf_counter()
         err = refused(shape, fast)
-        assert time.perf_counter() - t < 1.0
     finally:
         sys.setrecursionlimit(limit)
     assert "nest" in str(err) or "depth" in str(err)
@@ -595,11 +629,9 @@ def test_plain_scalars(fast: bool, text: str, value: object) -> None:
     ],
 )
 def test_refused_numbers(fast: bool, text: str, words: str) -> None:
-    t = time.perf_counter()
     err = refused(f"a: {text}\n", fast)
     assert words in str(err), str(err)
     assert str(err).startswith("f.yaml: a: ") and "(line 1, column 4)" in str(err)
-    assert time.perf_counter() - t < 0.2
 
 
 @pytest.mark.parametrize("fast", LOADERS)
@@ -644,10 +676,13 @@ def test_no_pyyaml_composer_resolver_or_constructor(fast: bool, monkeypatch: pyt
 
 
 def test_huge_labels_are_cheap() -> None:
-    path, key, reason = "p" * 50_000_000, "k" * 10_000_000, "r" * 10_000_000
-    t = time.perf_counter()
-    err = InputFileError(path, key, reason)
-    assert len(str(err)) < 500 and time.perf_counter() - t < 0.05
+    """Each label is read for at most its limit + 1 characters and never scanned whole."""
+    labels = [CountingStr(c * k) for c, k in (("p", 50_000_000), ("k", 10_000_000), ("r", 10_000_000))]
+    err = InputFileError(*labels)
+    assert len(str(err)) < 500
+    limits = (errors.PATH_LIMIT, errors.KEY_LIMIT, errors.REASON_LIMIT)
+    work = [(x.read, x.scans) for x in labels]
+    assert all(r <= k + 1 and n == 0 for (r, n), k in zip(work, limits, strict=True)), work
 
 
 def test_loaders_agree_on_good_params() -> None:

@@ -68,6 +68,7 @@ def _sample(bondings, key):
     return list(picked.values())
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("cls", ["angular", "linear-angular"])
 def test_witnesses_pass_the_independent_checker(catalogue, cls):
     """Rebuilt from witness.axes alone: M = n - 5 along >= 1 rad, no lock, same ee DoF."""
@@ -137,8 +138,12 @@ def test_structural_groups_certify_as_structures(cat):
 
 
 def test_a_bounded_two_dof_motion_certifies(cat):
-    """Geometry 18 of sg4-M2-P4P3: the 2-DoF motion keeps every joint within 0.34 rad. The path
-    that does not come back runs 10 rad of closed, rank-5 motion: bounded, and certified."""
+    """Geometry 18 of sg4-M2-P4P3: the 2-DoF motion keeps every joint well within 1 rad. Which way
+    each path ends (back at its start, or after 10 rad of closed, rank-5 arc: bounded) depends on
+    the floating-point kernel (it differs between OpenBLAS's Haswell and SkylakeX code), so the
+    claim is the property: certified, mobility 2 held over the motion, every path a success by a
+    turn of 1 rad, a return, or a bounded run. The bounded-motion rule itself is pinned by
+    construction in tests/kinematics/test_certify.py (a triple rocker)."""
     from overcon_cli.design.certification import _shape_key, stable_hash
     from overcon_cli.kinematics.certify import certify
     from overcon_cli.kinematics.relations import build
@@ -148,5 +153,6 @@ def test_a_bounded_two_dof_motion_certifies(cat):
     pts, dirs = build(loop, loop.junction, rng)
     c = certify(pts, dirs, 2, rng)
     assert c.certified, c.reason
-    assert c.path_rad < 1.0 and c.to_record()["bounded_paths"]
+    assert c.instantaneous_mobility == c.finite_mobility == 2
+    assert c.path_rad < 1.0  # bounded: no path gets a joint to 1 rad
     assert all(p.ok and (p.turn >= 1.0 or p.closed or p.bounded) for p in c.paths)

@@ -31,6 +31,7 @@ def _builds_and_certifies(conds, b, seed, assemblies=3, draws=3, tries=40):
     return False
 
 
+@pytest.mark.slow
 def test_every_printed_condition_set_certifies(catalogue):
     sets = _condition_sets(catalogue)
     assert len(sets) > 40
@@ -38,6 +39,7 @@ def test_every_printed_condition_set_certifies(catalogue):
     assert failed == []
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("bid", ["sg1-M2-S3S4-e1", "sg3-M2-S4P3-e1"])
 def test_the_paper_form_is_not_sufficient_as_dh(catalogue, bid):
     """Read literally as DH (equal offsets on an S block, no S-P height relation), it loses a DoF."""
@@ -47,6 +49,7 @@ def test_the_paper_form_is_not_sufficient_as_dh(catalogue, bid):
     )
 
 
+@pytest.mark.slow
 def test_a_junction_condition_is_needed(catalogue):
     """Drop the P-P junction twist: the loop no longer assembles with mobility n - 5."""
     b = next(x for x in catalogue.listed() if x.id == "sg4-M2-P3P4-e1")

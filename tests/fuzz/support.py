@@ -28,16 +28,18 @@ from hypothesis import HealthCheck, settings
 from overcon_cli.data.catalog import load_catalog
 from overcon_cli.design.rrrs_check import display_path, synthesize
 from overcon_cli.kinematics.rrrs import RRRSParams
+from tests.conftest import examples
 
 SAMPLES = "360"  # enough for the verdicts of the documents below, fast
 VERDICTS = {"mobile", "idle", "rigid", "unassemblable"}
 CONTROL = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")
-FUZZ = settings(  # OVERCON_FUZZ_EXAMPLES=500 for a deeper run
-    max_examples=int(os.environ.get("OVERCON_FUZZ_EXAMPLES", "20")),
-    deadline=None,
-    database=None,
+FUZZ = settings(  # OVERCON_FUZZ_EXAMPLES=500 (or HYPOTHESIS_PROFILE=explore) for a deeper run
+    max_examples=examples(int(os.environ.get("OVERCON_FUZZ_EXAMPLES", "20"))),
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
 )
+HANG_GUARD_S = 600.0
+"""A subprocess still running after this long has hung (killed, and its test fails); it is no
+speed limit: the slowest command of the suite takes a few seconds even on a loaded machine."""
 RIGID = RRRSParams(0.2, 1.0, 0.3, 1.1, 0.5, 1.4, 0.6, 1.0, 1.0, 0.4, 0.7, name="generic")
 
 
@@ -169,12 +171,17 @@ def _default_sigint() -> None:
 def run_watched(
     argv: list[str | bytes],
     cwd: str | os.PathLike[str] | None = None,
-    timeout: float = 60.0,
-    interrupt_after: float | None = None,
+    timeout: float = HANG_GUARD_S,
+    interrupt_on: bytes | None = None,
     env: dict[str, str] | None = None,
 ) -> Run:
     """Run ``argv`` with output to temporary files, polling its peak RSS (the child's own
-    ``VmHWM``: a fork's copy of this process does not count); killed after ``timeout``."""
+    ``VmHWM``: a fork's copy of this process does not count).
+
+    ``timeout`` is a hang guard only (the child is killed and the test fails after it); no test
+    asserts on ``seconds``. With ``interrupt_on`` the child gets SIGINT as soon as its stdout
+    holds those bytes (an event, not a time, so a loaded machine interrupts at the same point).
+    """
     import tempfile
 
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
@@ -188,14 +195,15 @@ def run_watched(
             stdin=subprocess.DEVNULL,
             stdout=out,
             stderr=err,
-            preexec_fn=_default_sigint if interrupt_after is not None else None,
+            preexec_fn=_default_sigint if interrupt_on is not None else None,
         )
         peak, sent = 0.0, False
         done = threading.Event()
         while p.poll() is None:
             peak = max(peak, _hwm_mb(p.pid))
             elapsed = time.perf_counter() - start
-            if interrupt_after is not None and not sent and elapsed >= interrupt_after:
+            # pread leaves the offset the child writes at alone
+            if interrupt_on is not None and not sent and interrupt_on in os.pread(out.fileno(), 1 << 16, 0):
                 p.send_signal(signal.SIGINT)
                 sent = True
             if elapsed > timeout:

@@ -3,16 +3,18 @@
 Every hostile mutation (formulas that cannot be evaluated, ``9**9**9``, a 100 000-term formula,
 ``blocks: [[S], S]``, counts as strings, an alias bomb, a new block kind, duplicate keys,
 cross-kind references, ...) must make ``overcon --catalog COPY catalog validate`` and
-``enumerate --mobility 2`` exit 2 with one line and no traceback, each well under a second;
-hypothesis then writes random formulas and random field values, which may be valid or not but
-never cost more than one clean line.
+``enumerate --mobility 2`` exit 2 with one line and no traceback, each within a small memory
+budget (:data:`PEAK_BYTES`, measured by ``tracemalloc``: work bounded without a clock, so a loaded
+machine cannot fail it; the speed of these refusals is measured in ``benchmarks/``); hypothesis
+then writes random formulas and random field values, which may be valid or not but never cost
+more than one clean line.
 """
 
 from __future__ import annotations
 
 import re
 import tempfile
-import time
+import tracemalloc
 from collections.abc import Callable
 from pathlib import Path
 
@@ -23,10 +25,11 @@ from hypothesis import strategies as st
 
 from overcon_cli.cli import cli
 from overcon_cli.data.catalog import FILES, default_root
-from tests.fuzz.support import CONTROL, FUZZ, good_documents, overcon_argv, run_watched
+from tests.fuzz.support import CONTROL, FUZZ, HANG_GUARD_S, good_documents, overcon_argv, run_watched
 
 COMMANDS = (["catalog", "validate"], ["enumerate", "--mobility", "2"])
-LIMIT_S = 1.0
+PEAK_BYTES = 64 << 20
+"""Largest allocation (bytes) one command may make on a hostile catalog (a pristine one: ~2 MB)."""
 
 
 def copy_catalog(dst: Path) -> Path:
@@ -191,12 +194,16 @@ HOSTILE: dict[str, Callable[[Path], None]] = {
 }  # fmt: skip
 
 
-def _run(root: Path, args: list[str]) -> tuple[int, str, float]:
-    t = time.perf_counter()
-    res = CliRunner().invoke(cli, ["--catalog", str(root), *args])
-    elapsed = time.perf_counter() - t
+def _run(root: Path, args: list[str]) -> tuple[int, str, int]:
+    """Exit code, stderr and peak allocation (bytes) of one in-process command."""
+    tracemalloc.start()
+    try:
+        res = CliRunner().invoke(cli, ["--catalog", str(root), *args])
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
     assert res.exception is None or isinstance(res.exception, SystemExit), repr(res.exception)
-    return res.exit_code, res.stderr, elapsed
+    return res.exit_code, res.stderr, peak
 
 
 def _one_clean_line(stderr: str) -> None:
@@ -206,14 +213,14 @@ def _one_clean_line(stderr: str) -> None:
 
 
 @pytest.mark.parametrize("name", sorted(HOSTILE))
-def test_a_hostile_catalog_is_refused_in_one_line_quickly(name, tmp_path):
+def test_a_hostile_catalog_is_refused_in_one_line_within_a_memory_budget(name, tmp_path):
     root = copy_catalog(tmp_path / "catalog")
     HOSTILE[name](root)
     for args in COMMANDS:
-        code, stderr, elapsed = _run(root, args)
+        code, stderr, peak = _run(root, args)
         assert code == 2, (args, code, stderr)
         _one_clean_line(stderr)
-        assert elapsed < LIMIT_S, (args, elapsed)
+        assert peak < PEAK_BYTES, (args, peak)
     assert not (Path.cwd() / "PWNED").exists()
 
 
@@ -229,8 +236,8 @@ def test_the_worst_mutations_in_a_real_process(name, tmp_path):
     root = copy_catalog(tmp_path / "catalog")
     HOSTILE[name](root)
     for args in COMMANDS:
-        run = run_watched([*overcon_argv(), "--catalog", str(root), *args], timeout=20)
-        assert run.code == 2 and run.seconds < 5 and run.peak_mb < 300, (run.code, run.seconds, run.peak_mb)
+        run = run_watched([*overcon_argv(), "--catalog", str(root), *args], timeout=HANG_GUARD_S)
+        assert run.code == 2 and run.peak_mb < 300, (run.code, run.peak_mb)
         _one_clean_line(run.stderr.decode("utf-8"))
 
 
@@ -288,9 +295,9 @@ FIELDS = [
 
 def _fuzzed_catalog_keeps_one_line(root: Path) -> None:
     for args in COMMANDS:
-        code, stderr, elapsed = _run(root, args)
+        code, stderr, peak = _run(root, args)
         assert code in (0, 2), (args, code, stderr)
-        assert elapsed < LIMIT_S, (args, elapsed)
+        assert peak < PEAK_BYTES, (args, peak)
         if code == 2:
             _one_clean_line(stderr)
     if code == 0:  # a catalog that validates runs check-rrrs cleanly too

@@ -23,6 +23,7 @@ from overcon_cli.design.rrrs_check import display_path
 from tests.fuzz.support import (
     CONTROL,
     FUZZ,
+    HANG_GUARD_S,
     SAMPLES,
     Outcome,
     check_batch,
@@ -140,12 +141,12 @@ def test_every_kind_in_a_real_process(zoo, tmp_path):
     args, expected = _expected(zoo, [k for k in KINDS if k not in ("good", "rigid")])
     argv = [*overcon_argv(), "check-rrrs", "--samples", SAMPLES, *(os.fsencode(a) for a in args)]
     for fmt in ("json", "jsonl"):
-        run = run_watched([argv[0], *argv[1:3], "--format", fmt, *argv[3:]], cwd=tmp_path, timeout=60)
-        assert run.seconds < 30 and run.peak_mb < 1024, (run.seconds, run.peak_mb)
+        run = run_watched([argv[0], *argv[1:3], "--format", fmt, *argv[3:]], cwd=tmp_path)
+        assert run.peak_mb < 1024, run.peak_mb
         out = Outcome(run.code, run.stdout.decode("utf-8"), run.stderr.decode("utf-8"))  # strict UTF-8
         recs = check_batch(out, args, expected, fmt, must_fail=True)
         assert [r["file"] for r in recs] == [display_path(a) for a in args]
-    run = run_watched(argv, cwd=tmp_path, timeout=60)
+    run = run_watched(argv, cwd=tmp_path)
     table = run.stdout.decode("utf-8")
     assert run.code == 2 and b"Traceback" not in run.stderr
     assert "[red]x[/b]y.yaml" in table and "\x1b" not in table and "\x07" not in table
@@ -160,8 +161,8 @@ def test_a_real_ctrl_c_is_one_line_and_exit_130(tmp_path):
         path.write_text(good)
         paths.append(str(path))
     argv = [*overcon_argv(), "--format", "json", "check-rrrs", "--samples", "20000", *paths]
-    run = run_watched(argv, cwd=tmp_path, timeout=30, interrupt_after=1.5)
-    assert run.code == 130 and run.seconds < 6, (run.code, run.seconds)
+    run = run_watched(argv, cwd=tmp_path, interrupt_on=b'"verdict"')  # after the first record
+    assert run.code == 130, run.code
     assert run.stderr.decode().strip() == "overcon: interrupted"
     recs = json.loads(run.stdout)  # the document is closed: the verdicts so far are kept
     assert 0 < len(recs) < len(paths) and all(r["verdict"] == "mobile" for r in recs)
@@ -173,7 +174,7 @@ def test_a_stdout_that_cannot_encode_the_names_keeps_every_record(zoo, tmp_path,
     args, expected = _expected(zoo, ["bidi-name", "esc-name", "markup-name", "directory"])
     env = {**os.environ, "PYTHONIOENCODING": "ascii"}
     argv = [*overcon_argv(), "--format", fmt, "check-rrrs", "--samples", SAMPLES, *args]
-    run = run_watched(argv, cwd=tmp_path, timeout=60, env=env)
+    run = run_watched(argv, cwd=tmp_path, env=env)
     assert run.code == 2 and b"Traceback" not in run.stderr and len(run.stderr.splitlines()) == 1
     run.stdout.decode("ascii")
     if fmt == "json":
@@ -198,7 +199,7 @@ def test_a_closed_pipe_is_quiet_and_exits_141(args):
     os.close(r)  # the reader is gone before the first write
     try:
         argv = [*overcon_argv(), *(example if a == "EXAMPLE" else a for a in args)]
-        p = subprocess.run(argv, stdout=w, stderr=subprocess.PIPE, timeout=60, check=False)
+        p = subprocess.run(argv, stdout=w, stderr=subprocess.PIPE, timeout=HANG_GUARD_S, check=False)
     finally:
         os.close(w)
     assert p.returncode == 141 and p.stderr == b"", (p.returncode, p.stderr[-300:])
@@ -213,4 +214,4 @@ def test_a_reader_that_leaves_mid_document_gives_141():
     head = p.stdout.read(10)
     p.stdout.close()
     err = p.stderr.read()
-    assert p.wait(timeout=120) == 141 and err == b"" and head == b'{\n  "bondi'
+    assert p.wait(timeout=HANG_GUARD_S) == 141 and err == b"" and head == b'{\n  "bondi'

@@ -131,3 +131,42 @@ def test_screw_rank_of_parallel_axes_is_three():
     rng = np.random.default_rng(0)
     pts = rng.normal(size=(5, 3))
     assert screw_rank(pts, np.tile([0.0, 0.0, 1.0], (5, 1))) == 3
+
+
+def triple_rocker(span=2.97, phi=0.05):
+    """A planar 4R whose three unit links span a ground link of ``span`` (< 3): a non-Grashof
+    triple rocker, so no joint can turn far (about 0.7 rad at most from this closed pose) and the
+    loop's one motion is bounded by design. Axes along z through the quadrilateral's vertices."""
+    p2 = np.array([np.cos(phi), np.sin(phi)])
+    p4 = np.array([span, 0.0])
+    d = float(np.linalg.norm(p4 - p2))
+    normal = np.array([p2[1] - p4[1], p4[0] - p2[0]]) / d
+    p3 = (p2 + p4) / 2 - np.sqrt(1 - d * d / 4) * normal
+    pts = np.array([[0.0, 0, 0], [*p2, 0], [*p3, 0], [*p4, 0]])
+    return pts, np.tile([0.0, 0, 1], (4, 1))
+
+
+def test_a_motion_bounded_by_design_certifies_by_its_arc_length():
+    """The bounded-motion rule: a path that ran ``arc_target`` of closed, constant-rank motion with
+    no joint at ``target_rad`` ends with success. With ``arc_target`` = 1.5 (< 2, where the closure
+    test starts) the path can neither turn 1 rad (the rocker cannot) nor close before the rule
+    fires, on any machine; without the rule it would come back to its start (closed, not
+    bounded), so this test fails if the rule is removed."""
+    from overcon_cli.kinematics.continuation import StepControl
+
+    pts, dirs = triple_rocker()
+    c = cert.certify(pts, dirs, 1, np.random.default_rng(0), StepControl(arc_target=1.5))
+    assert c.certified, c.reason
+    assert c.instantaneous_mobility == c.finite_mobility == 1
+    assert c.path_rad < 1.0 and c.to_record()["bounded_paths"] == [1]
+    (p,) = c.paths
+    assert p.ok and p.bounded and not p.closed
+
+
+def test_a_bounded_motion_that_comes_back_closes():
+    """The same rocker with the default arc target: its whole cycle (about 2.4 rad of joint-space
+    arc) is shorter than 10 rad, so the path comes back to its start: closed, certified."""
+    pts, dirs = triple_rocker()
+    c = cert.certify(pts, dirs, 1, np.random.default_rng(0))
+    assert c.certified, c.reason
+    assert c.path_rad < 1.0 and all(p.closed and not p.bounded for p in c.paths)

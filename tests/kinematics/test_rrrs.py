@@ -1,6 +1,7 @@
 """The RRRS unit vectors and Eq. (24) against the independent oracle of tests/oracle_unitvec.py."""
 
 import numpy as np
+import pytest
 
 from overcon_cli.kinematics.rrrs import RRRSParams, coefficients, solve
 from overcon_cli.kinematics.rrrs.chain import unit_vectors
@@ -61,6 +62,7 @@ def test_the_built_assembly_is_found():
         assert min(abs((np.degrees(theta0) - a + 180) % 360 - 180) for a in c.assembly_deg) < 1e-6
 
 
+@pytest.mark.slow
 def test_independent_solver_agrees_on_a_small_batch(cat):
     """Multi-start Levenberg-Marquardt on the literal Eq. (10) gives the same verdicts."""
     from overcon_cli.design.rrrs_check import synthesize

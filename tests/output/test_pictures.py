@@ -105,6 +105,7 @@ def _trace(seed: int, frac: float) -> Trace:
     return Trace(x, (br, BranchTrace(-br.alpha35, np.cos(x), res, closed)), 1e-9)
 
 
+@pytest.mark.slow
 def test_plots_per_file_and_small_multiples(tmp_path: Path) -> None:
     many = plot_rrrs(
         [("a.yaml", _trace(0, 0.6)), ("b.yaml", _trace(1, 0.3))], tmp_path / "p.png", layout="per-file"
