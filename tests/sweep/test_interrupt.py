@@ -1,0 +1,70 @@
+"""Ctrl-C (SIGINT) and SIGTERM stop a sweep with every partition file that exists whole."""
+
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from overcon_cli.design.sweep import make_spec, run_partition
+from overcon_cli.design.sweep_store import MANIFEST
+
+pytestmark = pytest.mark.slow
+
+FAMILY, VARY = "bennett-spherical", ["alpha46=-170:170:200", "h=-1.2:1.2:100"]
+GUARD = 120.0  # seconds: a hang guard, not a speed check
+
+
+def _start(out, workers):
+    args = [
+        sys.executable,
+        "-m",
+        "overcon_cli",
+        "-q",
+        "sweep",
+        FAMILY,
+        "-o",
+        str(out),
+        "--partition-size",
+        "5",
+    ]
+    for v in VARY:
+        args += ["--vary", v]
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    return subprocess.Popen(
+        args + ["--workers", workers], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env
+    )
+
+
+@pytest.mark.parametrize(("sig", "code"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+@pytest.mark.parametrize("workers", ["0", "1"])
+def test_a_stopped_sweep_keeps_whole_partition_files(tmp_path, cat, sig, code, workers):
+    if workers != "0":
+        pytest.importorskip("distributed")
+    out = tmp_path / "d"
+    proc = _start(out, workers)
+    deadline = time.monotonic() + GUARD
+    while len(list(out.glob("part-*"))) < 3:
+        assert proc.poll() is None, proc.communicate()
+        assert time.monotonic() < deadline, "no partition written"
+        time.sleep(0.02)
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=GUARD)
+    assert proc.returncode == code, err
+    assert b"Traceback" not in err and b"--resume" in err
+    assert not list(out.glob(".*")), "a temporary file was left"
+    spec = make_spec(cat, FAMILY, VARY, partition=5)
+    assert json.loads((out / MANIFEST).read_text())["digest"] == spec.digest
+    parts = sorted(out.glob("part-*.csv"))
+    assert 3 <= len(parts) < spec.size // 5
+    for path in parts[:3]:
+        start, stop = (int(x) for x in path.stem.split("-")[1:])
+        with open(path, newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        assert [r["outcome"] for r in rows] == [
+            r["outcome"] for r in run_partition(spec, start, stop).records
+        ]
