@@ -55,32 +55,47 @@ def _stop(proc):
 
 
 @pytest.fixture(scope="module")
-def scheduler(request):
-    """``tcp://127.0.0.1:PORT`` of a scheduler with one worker of one thread."""
-    from distributed import Client
-
+def scheduler():
+    """``tcp://127.0.0.1:PORT`` of a scheduler with one worker of one thread (stopped afterwards)."""
     port = _free_port()
     address = f"tcp://127.0.0.1:{port}"
     procs = []
-    request.addfinalizer(lambda: [_stop(p) for p in reversed(procs)])
-    procs.append(_dask("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"))
-    procs.append(
-        _dask(
-            "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1"
+    try:
+        procs.append(_dask("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"))
+        procs.append(
+            _dask(
+                "worker",
+                address,
+                "--nworkers",
+                "1",
+                "--nthreads",
+                "1",
+                "--no-dashboard",
+                "--host",
+                "127.0.0.1",
+            )
         )
-    )
+        _wait_for_worker(address, procs)
+        yield address
+    finally:
+        for p in reversed(procs):
+            _stop(p)
+
+
+def _wait_for_worker(address, procs):
+    from distributed import Client
+
     deadline = time.monotonic() + START_UP
     while True:
         assert all(p.poll() is None for p in procs), "a dask process exited at start-up"
         try:
             with Client(address, timeout=5) as c:
                 c.wait_for_workers(1, timeout=max(1.0, deadline - time.monotonic()))
-            break
+            return
         except (OSError, TimeoutError):
             if time.monotonic() > deadline:
                 raise
             time.sleep(0.5)
-    return address
 
 
 def _records(d):

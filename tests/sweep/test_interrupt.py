@@ -36,7 +36,7 @@ def _start(out, workers):
         args += ["--vary", v]
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     return subprocess.Popen(
-        args + ["--workers", workers], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env
+        [*args, "--workers", workers], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env
     )
 
 
