@@ -46,6 +46,11 @@ def main() -> None:
         )
     # the closure plot of the README's mobile RRRS example
     overcon("check-rrrs", "examples/mobile.yaml", "-q", "--plot", str(rel / "rrrs_plot.png"))
+    # the sweep map of the README: where the input hinge of Bennett's spherical hybrid turns fully
+    with tempfile.TemporaryDirectory() as tmp:
+        grid = ["--vary", "alpha24=0:180:61", "--vary", "alpha46=0:180:61"]
+        png = str(rel / "sweep_bennett_spherical.png")
+        overcon("sweep", "bennett-spherical", *grid, "-q", "-o", str(Path(tmp) / "d"), "--plot", png)
 
 
 if __name__ == "__main__":

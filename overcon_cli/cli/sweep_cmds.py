@@ -178,7 +178,6 @@ def sweep(
         except KeyboardInterrupt:
             st.info(f"the finished partitions are in {out}; --resume finishes the sweep", always=True)
             raise
-    st.emit(_view().summary(spec, run))
     if plot_out is not None and codes is not None:
         from overcon_cli.model.errors import OutputError
 
@@ -188,6 +187,7 @@ def sweep(
             why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
             raise OutputError(f"{plot_out}: cannot write the map: {why}") from None
         st.info(f"wrote {plot_out}")
+    st.emit(_view().summary(spec, run))
     if run.counts[OUTCOMES[-1]]:
         st.info(
             f"error: {run.counts['error']} linkages could not be computed (see their reason)", always=True

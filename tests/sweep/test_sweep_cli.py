@@ -71,6 +71,7 @@ def test_other_stores_hold_the_same_outcomes(runner, tmp_path, store):
     assert list((tmp_path / store).glob(f"part-*.{store}"))
 
 
+@pytest.mark.slow
 def test_the_map_is_drawn(runner, tmp_path):
     pytest.importorskip("matplotlib")
     png = tmp_path / "map.png"
