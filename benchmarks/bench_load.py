@@ -124,7 +124,8 @@ def make_files(root: Path, n: int, overcon: list[str], samples: int) -> list[tup
     return files
 
 
-def _hwm_mb(pid: int) -> float:
+def hwm_mb(pid: int) -> float:
+    """The peak RSS (``VmHWM``) of process ``pid`` in MiB, 0 when it cannot be read."""
     try:
         with open(f"/proc/{pid}/status", "rb") as fh:
             for line in fh:
@@ -145,7 +146,7 @@ def measure(argv: list[str], cwd: Path, out_path: Path) -> tuple[int, float, flo
             pid, status, usage = os.wait4(p.pid, os.WNOHANG)
             if pid == p.pid:
                 break
-            hwm = max(hwm, _hwm_mb(p.pid))
+            hwm = max(hwm, hwm_mb(p.pid))
             time.sleep(0.01)
         seconds = time.perf_counter() - start
         p.returncode = os.waitstatus_to_exitcode(status)

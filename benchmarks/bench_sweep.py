@@ -25,22 +25,14 @@ import tempfile
 import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_load import hwm_mb
+
 
 def _grid(points: int) -> list[str]:
     n = max(2, math.isqrt(points))
     m = max(2, -(-points // n))
     return ["--vary", f"alpha24=0:180:{n}", "--vary", f"alpha46=0:180:{m}"]
-
-
-def _hwm_mb(pid: int) -> float:
-    try:
-        with open(f"/proc/{pid}/status", "rb") as fh:
-            for line in fh:
-                if line.startswith(b"VmHWM:"):
-                    return int(line.split()[1]) / 1024.0
-    except (OSError, ValueError, IndexError):
-        pass
-    return 0.0
 
 
 def run(workers: int, grid: list[str], out: Path, samples: int) -> tuple[dict[str, object], float, float]:
@@ -62,7 +54,7 @@ def run(workers: int, grid: list[str], out: Path, samples: int) -> tuple[dict[st
         p = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=so, stderr=se)
         hwm = 0.0
         while p.poll() is None:
-            hwm = max(hwm, _hwm_mb(p.pid))
+            hwm = max(hwm, hwm_mb(p.pid))
             time.sleep(0.05)
         wall = time.perf_counter() - t0
         so.seek(0)

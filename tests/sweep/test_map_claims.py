@@ -70,7 +70,7 @@ def test_the_map_at_sampled_points_is_what_check_rrrs_says(runner, tmp_path, cat
             vals = {k: rec[k] for k in spec.keys}
             args = [f"{k}={v!r}" for k, v in vals.items()]
             r = runner.invoke(
-                cli, ["synth-rrrs", "bennett-spherical", *sum((["--set", a] for a in args), [])]
+                cli, ["synth-rrrs", "bennett-spherical", *(w for a in args for w in ("--set", a))]
             )
             assert r.exit_code == 2, r.output  # the family has no member there: synth-rrrs refuses too
             continue
@@ -93,7 +93,7 @@ def test_the_readme_map_has_the_counts_the_readme_gives(runner, tmp_path):
     from pathlib import Path
 
     readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
-    args = ["sweep", "bennett-spherical", *sum((["--vary", v] for v in README_MAP), [])]
+    args = ["sweep", "bennett-spherical", *(w for v in README_MAP for w in ("--vary", v))]
     assert "overcon " + " ".join(args) in readme
     r = runner.invoke(cli, [*args, "-o", str(tmp_path / "d"), "--workers", "0", "--format", "json"])
     assert r.exit_code == 0, r.output
