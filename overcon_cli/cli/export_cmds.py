@@ -61,18 +61,6 @@ def _resolve(target: str, seed: int) -> Subject:
     return resolve(state().catalog(), target, seed)
 
 
-def _ground(subject: Subject, ground: int | None) -> int | None:
-    """The ground link to use: checked ``--ground`` or the default (None for an RRRS linkage)."""
-    from overcon_cli.design.subjects import LoopSubject
-    from overcon_cli.model.errors import DomainError
-
-    if not isinstance(subject, LoopSubject):
-        if ground not in (None, 4):
-            raise DomainError(f"--ground {ground}: an RRRS linkage is grounded at link 4 (ball to hinge 1)")
-        return None
-    return subject.check_ground(ground) if ground is not None else subject.default_ground()
-
-
 def _write_text(path: str, text: str) -> None:
     from overcon_cli.model.errors import OutputError
 
@@ -111,13 +99,14 @@ def _suffix(path: str, allowed: tuple[str, ...], what: str) -> str:
 
 
 def _saving(path: str, call: Any, *args: Any, **kwargs: Any) -> Any:
-    """Run a picture writer; file-system failures become one-line OutputErrors."""
+    """Run a picture writer; file-system failures become one-line OutputErrors (naming the file
+    that failed, else ``path``)."""
     from overcon_cli.model.errors import OutputError
 
     try:
         return call(*args, **kwargs)
     except OSError as exc:
-        raise OutputError(f"{path}: cannot write: {exc.strerror or exc}") from None
+        raise OutputError(f"{exc.filename or path}: cannot write: {exc.strerror or exc}") from None
 
 
 @click.command("export")
@@ -151,7 +140,7 @@ def export_cmd(target: str, to: str | None, out: str, ground: int | None, seed: 
         raise click.UsageError(f"cannot tell the format from {out!r}: give --to {'|'.join(EXPORT_FORMATS)}")
     st = state()
     subject = _resolve(target, seed)
-    g = _ground(subject, ground)
+    g = subject.pick_ground(ground)
     if fmt == "mjcf":
         from overcon_cli.output.mjcf import subject_mjcf
 
@@ -228,38 +217,10 @@ def draw_cmd(ident: str, out: str, ground_text: str | None, title: str | None, s
         raise click.UsageError(_LOOP_ONLY.format(command="draw"))
     subject = _loop_only(_resolve(ident, seed), "draw")
     choice = _draw_ground(ground_text)
-    g: int | None
-    if choice == "none":
-        g = None
-    elif isinstance(choice, int):
-        g = subject.check_ground(choice)
-    else:
-        g = subject.default_ground()
-    from overcon_cli.output.draw import draw_architecture
+    g = None if choice == "none" else subject.pick_ground(choice if isinstance(choice, int) else None)
+    from overcon_cli.output.draw import draw_subject
 
-    notes = []
-    gc = subject.ground_choice(g) if g is not None else None
-    if gc is not None:
-        notes.append(f"ee DoF {gc.ee_dof} of {subject.mobility}")
-    if subject.kind == "group":
-        notes.append("structural group (Table 5)")
-    elif not subject.certified:
-        notes.append("not certified")
-    blocks = [(b.kind, list(b.joints)) for b in subject.loop.blocks]
-    from overcon_cli.output.draw import notation_text
-
-    head = title if title is not None else f"{subject.id}:   " + notation_text(blocks, subject.ee_link)
-    _saving(
-        out,
-        draw_architecture,
-        blocks,
-        subject.ee_link,
-        out,
-        ground_link=g,
-        title=head,
-        mobility=subject.mobility,
-        notes=notes,
-    )
+    _saving(out, draw_subject, subject, out, g, title)
     st.info(f"wrote {out}: {subject.id}" + (f", ground link {g}" if g is not None else ""))
 
 
@@ -310,22 +271,10 @@ def animate_cmd(
             )
     st = state()
     subject = _resolve(target, seed)
-    g = _ground(subject, ground)
-    from overcon_cli.design.subjects import LoopSubject
-    from overcon_cli.output.animate import animate_loop, animate_rrrs, draw_frame
+    g = subject.pick_ground(ground)
+    from overcon_cli.output.animate import animate_subject
 
-    if isinstance(subject, LoopSubject):
-        fr = subject.frames(frames, g)
-        count = len(fr)
-        head = f"{subject.id}: certified motion" + (f", ground link {g}" if g is not None else "")
-        if still is not None:
-            _saving(still, draw_frame, fr, subject.ee_link, still, 0, head, ground_link=g)
-        _saving(out, animate_loop, fr, subject.ee_link, out, head, ground_link=g, fps=fps)
-    else:
-        rf = subject.frames(frames)
-        count = len(rf)
-        head = f"RRRS {subject.id}: {subject.closure.verdict}"
-        _saving(out, animate_rrrs, rf, out, head, fps=fps, still=still)
+    count = _saving(out, animate_subject, subject, out, frames, ground=g, fps=fps, still=still)
     st.info(f"wrote {out}: {count} frames of {subject.id}")
 
 

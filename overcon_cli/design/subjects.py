@@ -168,6 +168,10 @@ class LoopSubject:
             )
         return ground
 
+    def pick_ground(self, ground: int | None) -> int | None:
+        """``ground`` checked (:meth:`check_ground`), or the default ground choice when None."""
+        return self.check_ground(ground) if ground is not None else self.default_ground()
+
     def legs(self, ground: int) -> tuple[tuple[int, ...], tuple[int, ...]] | None:
         """The joints of the two legs from the ee link to the ground link (None without ee)."""
         return None if self.ee_link is None else loop_legs(self.n, self.ee_link, ground)
@@ -232,6 +236,12 @@ class RRRSSubject:
     def moving(self) -> bool:
         """Whether the linkage closes on an interval of alpha13."""
         return len(self.walk) > 1
+
+    @staticmethod
+    def pick_ground(ground: int | None) -> None:
+        """None (an RRRS linkage is always grounded at link 4), or a DomainError for another link."""
+        if ground not in (None, 4):
+            raise DomainError(f"--ground {ground}: an RRRS linkage is grounded at link 4 (ball to hinge 1)")
 
     def configuration(self) -> tuple[float, float, float]:
         """The closed configuration exported (alpha13, alpha35, alpha57 in rad)."""

@@ -26,10 +26,12 @@ __all__ = [
     "apply_rigid",
     "cross",
     "frame_on_axis",
+    "leg_links",
     "legs",
     "legs_from_ground",
     "line_frame",
     "link_poses",
+    "model_size",
     "quat_from_matrix",
     "random_rigid",
     "rot_x",
@@ -81,6 +83,22 @@ def unit(v: ArrayLike, *, check: bool = False) -> Array:
         raise ValueError("zero-length direction")
     out: Array = a / n
     return out
+
+
+def model_size(points: ArrayLike) -> float:
+    """Characteristic size of a mechanism: the largest distance between two of its points.
+
+    Falls back to 1 when all points coincide (a purely spherical loop).
+
+    Examples
+    --------
+    >>> model_size([[0.0, 0, 0], [3, 4, 0], [1, 1, 0]]), model_size(np.zeros((3, 3)))
+    (5.0, 1.0)
+    """
+    p = np.asarray(points, dtype=float).reshape(-1, 3)
+    diff = p[:, None, :] - p[None, :, :]
+    size = float(np.sqrt((diff**2).sum(-1)).max()) if len(p) > 1 else 0.0
+    return size if size > 1e-9 else 1.0
 
 
 def cross(a: Array, b: Array) -> Array:
@@ -461,3 +479,18 @@ def legs_from_ground(n: int, ground_link: int, ee_link: int) -> tuple[list[int],
     """
     to_ground, from_ground = legs(n, ee_link, ground_link)
     return list(from_ground), list(reversed(to_ground))
+
+
+def leg_links(n: int, ground_link: int, ee_link: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """The links of each leg strictly between the ground and the end-effector link.
+
+    Leg 1 runs forward from the ground (links ``g+1, ..., e-1``), leg 2 backward
+    (``g-1, ..., e+1``), as in :func:`legs_from_ground`.
+
+    Examples
+    --------
+    >>> leg_links(7, 7, 3)
+    ((1, 2), (6, 5, 4))
+    """
+    fwd, bwd = legs_from_ground(n, ground_link, ee_link)
+    return tuple(fwd[:-1]), tuple((j - 2) % n + 1 for j in bwd[:-1])

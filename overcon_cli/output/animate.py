@@ -28,13 +28,17 @@ import numpy as np
 from matplotlib import animation
 from numpy.typing import ArrayLike, NDArray
 
-from overcon_cli.kinematics.se3 import unit
+from overcon_cli.kinematics.se3 import leg_links, model_size, unit
+from overcon_cli.model.loop import link_joints
+from overcon_cli.output.sites import SHARED_TOL, site_shifts
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["animate_loop", "animate_rrrs", "draw_frame", "loop_sites"]
+    from overcon_cli.design.subjects import Subject
+
+__all__ = ["animate_loop", "animate_rrrs", "animate_subject", "draw_frame", "loop_sites"]
 
 FArray = NDArray[np.float64]
 Frame = tuple[ArrayLike, ArrayLike]
@@ -68,12 +72,6 @@ _ICON_CSS = (
 _CDN_LINK = re.compile(r"<link[^>]*font-awesome[^>]*>", re.S)
 
 
-def _size(p: FArray) -> float:
-    d = p[:, None, :] - p[None, :, :]
-    s = float(np.sqrt((d**2).sum(-1)).max())
-    return s if s > 1e-9 else 1.0
-
-
 def loop_sites(frames: Sequence[Frame], offset: float = 0.3) -> tuple[list[FArray], list[FArray], float]:
     """Joint sites and unit directions per frame, and the model size (from the first frame).
 
@@ -87,12 +85,8 @@ def loop_sites(frames: Sequence[Frame], offset: float = 0.3) -> tuple[list[FArra
     d0 = unit(np.asarray(frames[0][1], dtype=float))
     if p0.ndim != 2 or p0.shape[1] != 3 or d0.shape != p0.shape:
         raise ValueError("each frame must be (points (n, 3), dirs (n, 3))")
-    size = _size(p0)
-    centre = p0.mean(axis=0)
-    shift = np.zeros(len(p0))
-    for i in range(len(p0)):
-        if (np.linalg.norm(p0 - p0[i], axis=1) < 1e-6 * size).sum() >= 2:
-            shift[i] = offset * size * (1.0 if np.dot(centre - p0[i], d0[i]) >= 0 else -1.0)
+    size = model_size(p0)
+    shift = site_shifts(p0, d0, offset)
     sites, dirs = [], []
     for pts, ds in frames:
         p = np.asarray(pts, dtype=float)
@@ -231,7 +225,7 @@ def _common_points(points: FArray, size: float, ball: set[int]) -> list[list[int
         same = [
             j
             for j in range(len(points))
-            if j + 1 not in ball and np.linalg.norm(points[j] - points[i]) < 1e-6 * size
+            if j + 1 not in ball and np.linalg.norm(points[j] - points[i]) < SHARED_TOL * size
         ]
         if len(same) >= 2:
             out.append(same)
@@ -243,9 +237,8 @@ def _leg_links(n: int, ee: int | None, ground: int | None) -> dict[int, int]:
     """Links strictly between the ground and the ee link: 0 forward (leg 1), 1 backward (leg 2)."""
     if ee is None or ground is None or ee == ground:
         return {}
-    out = {(ground + k - 1) % n + 1: 0 for k in range(1, (ee - ground) % n)}
-    out.update({(ground - k - 1) % n + 1: 1 for k in range(1, (ground - ee) % n)})
-    return out
+    fwd, bwd = leg_links(n, ground, ee)
+    return dict.fromkeys(fwd, 0) | dict.fromkeys(bwd, 1)
 
 
 def _legend(
@@ -312,15 +305,19 @@ def _loop_scene(
     elev: float,
     azim: float,
     labels: bool,
+    motors: Sequence[int] | None,
 ) -> tuple[Figure, _Scene]:
     sites, dirs, size = loop_sites(frames)
     n = len(sites[0])
     for nm, v in (("ee_link", ee_link), ("ground_link", ground_link)):
         if v is not None and not 1 <= v <= n:
             raise ValueError(f"{nm} must be in 1..{n}")
+    if motors is None:
+        motors = link_joints(ground_link, n)[::-1] if ground_link is not None else ()
+    if any(not 1 <= j <= n for j in motors):
+        raise ValueError(f"motors must be joints in 1..{n}, got {list(motors)}")
     fig, ax = _figure(sites, list(dirs), size, title, elev, azim)
     given = [np.asarray(f[0], dtype=float) for f in frames]
-    motors = (ground_link % n + 1, ground_link) if ground_link is not None else ()
     scene = _Scene(ax, sites, list(dirs), size, ee_link, ground_link, set(), labels, given, motors)
     legs = bool(_leg_links(n, ee_link, ground_link))
     _legend(
@@ -342,6 +339,7 @@ def animate_loop(
     title: str = "",
     *,
     ground_link: int | None = None,
+    motors: Sequence[int] | None = None,
     fps: int = 15,
     elev: float = 22.0,
     azim: float = -60.0,
@@ -361,6 +359,8 @@ def animate_loop(
         Figure title.
     ground_link : int, optional
         Drawn thick dark grey.
+    motors : sequence of int, optional
+        The driven joints, marked red; default the two joints of the ground link.
     fps : int
         Frames per second.
     elev, azim : float
@@ -373,7 +373,7 @@ def animate_loop(
     Path
         The written file.
     """
-    fig, scene = _loop_scene(frames, ee_link, ground_link, title, elev, azim, labels)
+    fig, scene = _loop_scene(frames, ee_link, ground_link, title, elev, azim, labels, motors)
     return _save(fig, scene, len(frames), Path(path), fps, title)
 
 
@@ -385,12 +385,13 @@ def draw_frame(
     title: str = "",
     *,
     ground_link: int | None = None,
+    motors: Sequence[int] | None = None,
     elev: float = 22.0,
     azim: float = -60.0,
     labels: bool = True,
 ) -> Path:
     """One frame of :func:`animate_loop` as a still picture (same view limits; PNG/SVG/PDF)."""
-    fig, scene = _loop_scene(frames, ee_link, ground_link, title, elev, azim, labels)
+    fig, scene = _loop_scene(frames, ee_link, ground_link, title, elev, azim, labels, motors)
     scene.update(index)
     path = Path(path)
     fig.savefig(path, dpi=STILL_DPI)
@@ -411,6 +412,18 @@ def _rrrs_frames(frames: Sequence[tuple[ArrayLike, ArrayLike, ArrayLike]]) -> li
     return out
 
 
+def _rrrs_scene(lf: list[Frame], title: str, elev: float, azim: float) -> tuple[Figure, _Scene]:
+    """The scene of an RRRS linkage: the ball drawn at its centre, hinge 1 the motor."""
+    sites, dirs, size = loop_sites(lf)
+    for s, f in zip(sites, lf, strict=False):  # the ball is drawn at its centre
+        s[3] = np.asarray(f[0])[3]
+    fig, ax = _figure(sites, [d.copy() for d in dirs], size, title, elev, azim)
+    given = [np.asarray(f[0], dtype=float) for f in lf]
+    scene = _Scene(ax, sites, list(dirs), size, None, 4, {4}, True, given, (1,))
+    _legend(ax, False, True, True, motor="input hinge 1 (motor)", common=bool(scene.common))
+    return fig, scene
+
+
 def animate_rrrs(
     frames: Sequence[tuple[ArrayLike, ArrayLike, ArrayLike]],
     path: str | Path,
@@ -428,21 +441,44 @@ def animate_rrrs(
     purple dot.  ``still`` also writes frame ``still_index`` as a picture.
     """
     lf = _rrrs_frames(frames)
-
-    def build() -> tuple[Figure, _Scene]:
-        sites, dirs, size = loop_sites(lf)
-        for s, f in zip(sites, lf, strict=False):  # the ball is drawn at its centre
-            s[3] = np.asarray(f[0])[3]
-        fig, ax = _figure(sites, [d.copy() for d in dirs], size, title, elev, azim)
-        given = [np.asarray(f[0], dtype=float) for f in lf]
-        scene = _Scene(ax, sites, list(dirs), size, None, 4, {4}, True, given, (1,))
-        _legend(ax, False, True, True, motor="input hinge 1 (motor)", common=bool(scene.common))
-        return fig, scene
-
     if still is not None:
-        fig, scene = build()
+        fig, scene = _rrrs_scene(lf, title, elev, azim)
         scene.update(still_index)
         fig.savefig(still, dpi=STILL_DPI)
         plt.close(fig)
-    fig, scene = build()
+    fig, scene = _rrrs_scene(lf, title, elev, azim)
     return _save(fig, scene, len(lf), Path(path), fps, title)
+
+
+def animate_subject(
+    subject: Subject,
+    path: str | Path,
+    frames: int,
+    *,
+    ground: int | None = None,
+    fps: int = 15,
+    still: str | Path | None = None,
+) -> int:
+    """Animate a resolved subject (:func:`overcon_cli.design.subjects.resolve`) along its motion.
+
+    A loop moves from its certified witness along the certified motion, seen from ``ground``
+    (already checked; None for the default); an RRRS linkage turns through its range of alpha13.
+    ``still`` also writes the first frame (the configuration the MJCF export uses).
+
+    Returns
+    -------
+    int
+        The number of frames written.
+    """
+    from overcon_cli.design.subjects import LoopSubject
+
+    if isinstance(subject, LoopSubject):
+        fr = subject.frames(frames, ground)
+        head = f"{subject.id}: certified motion" + (f", ground link {ground}" if ground is not None else "")
+        if still is not None:
+            draw_frame(fr, subject.ee_link, still, 0, head, ground_link=ground)
+        animate_loop(fr, subject.ee_link, path, head, ground_link=ground, fps=fps)
+        return len(fr)
+    rf = subject.frames(frames)
+    animate_rrrs(rf, path, f"RRRS {subject.id}: {subject.closure.verdict}", fps=fps, still=still)
+    return len(rf)

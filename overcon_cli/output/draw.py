@@ -28,11 +28,17 @@ import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch, Polygon, Wedge
 
+from overcon_cli.kinematics.se3 import leg_links, legs_from_ground
+from overcon_cli.model.loop import link_joints
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
     from numpy.typing import NDArray
 
-__all__ = ["KIND_NAMES", "draw_architecture", "notation_text"]
+    from overcon_cli.design.subjects import LoopSubject
+
+__all__ = ["KIND_NAMES", "draw_architecture", "draw_subject", "notation_text"]
 
 Blocks = Sequence[tuple[str, Sequence[int]]]
 
@@ -52,6 +58,8 @@ SUFFIXES = {".png", ".svg", ".pdf"}
 
 R_RING = 1.0
 R_IN, R_OUT = 0.80, 1.20
+PAD = 0.36  # a block band reaches this far (in joint spacings) beyond its end joints
+LIMIT = 1.62  # half the picture's width, in ring radii
 
 
 def _check(blocks: Blocks, ee_link: int | None, ground_link: int | None) -> int:
@@ -118,12 +126,6 @@ def _arc(ax: Axes, r: float, u0: float, u1: float, n: int, **kw: Any) -> None:
     ax.plot(r * np.cos(th), r * np.sin(th), solid_capstyle="round", **kw)
 
 
-def _tangent_text(ax: Axes, r: float, u: float, n: int, s: str, **kw: Any) -> None:
-    deg = _ang(u, n)
-    x, y = _xy(r, deg)
-    ax.text(x, y, s, rotation=deg - 90, rotation_mode="anchor", ha="center", va="center", **kw)
-
-
 def _cap(kind: str, t: NDArray[np.float64]) -> NDArray[np.float64]:
     """Outward bulge of a band end cap (0 at the band edges) across the band, t in [-1, 1]:
     a parenthesis for S, a brace (cusp in the middle) for L, straight otherwise."""
@@ -157,162 +159,87 @@ def _upright_text(ax: Axes, r: float, u: float, n: int, s: str, **kw: Any) -> No
     ax.text(x, y, s, ha="center", va="center", **kw)
 
 
-def draw_architecture(
-    blocks: Blocks,
-    ee_link: int | None,
-    path: str | Path,
-    ground_link: int | None = None,
-    legs: tuple[Sequence[int], Sequence[int]] | None = None,
-    title: str | None = None,
-    mobility: int | None = None,
-    notes: Sequence[str] = (),
-) -> Path:
-    """Draw the loop as a ring of joints with its blocks boxed and marked.
+def _legs(n: int, ee_link: int | None, ground_link: int | None) -> tuple[dict[int, int], dict[int, int]]:
+    """Leg (0 or 1) of each link strictly inside a leg and of each leg joint, ground to ee."""
+    if ee_link is None or ground_link is None:
+        return {}, {}
+    links = leg_links(n, ground_link, ee_link)
+    joints = legs_from_ground(n, ground_link, ee_link)
+    return (
+        {lk: li for li, ls in enumerate(links) for lk in ls},
+        {j: li for li, js in enumerate(joints) for j in js},
+    )
 
-    Parameters
-    ----------
-    blocks : sequence of (kind, joints)
-        Blocks in loop order; kind is ``P``, ``S``, ``T`` or ``L``; the joints of a block are
-        consecutive in the loop (``[6, 7, 1]`` is allowed), all blocks together hold 1..n.
-    ee_link : int or None
-        End-effector link (link i joins joints i and i + 1); None for a loop without one (a
-        structural group), which then has no legs.
-    path : str or Path
-        Output file; ``.png``, ``.svg`` or ``.pdf``.
-    ground_link : int, optional
-        Ground link; hatched, and the two legs are coloured.
-    legs : pair of sequences of int, optional
-        Joints of the two legs from the ground (default: the two ways round the loop from the
-        ground link to the end-effector link).  Needs ``ground_link``.
-    title : str, optional
-        Figure title (default: the notation).
-    mobility : int, optional
-        Shown in the middle; default ``n - 5``.
-    notes : sequence of str
-        More lines for the middle (for example the end effector's DoF).
 
-    Returns
-    -------
-    Path
-        The written file.
-    """
-    n = _check(blocks, ee_link, ground_link)
-    path = Path(path)
-    if path.suffix.lower() not in SUFFIXES:
-        raise ValueError(f"unsupported picture format {path.suffix!r}: use .png, .svg or .pdf")
-    if legs is not None and ground_link is None:
-        raise ValueError("legs need ground_link")
-    if ground_link is not None and legs is None and ee_link is not None:
-        g, e = ground_link, ee_link
-        legs = (
-            [(g + k - 1) % n + 1 for k in range(1, (e - g) % n + 1)],
-            [(g - k - 1) % n + 1 for k in range((g - e) % n)],
-        )
-    leg_link: dict[int, int] = {}
-    leg_joint: dict[int, int] = {}
-    motors: set[int] = set()
-    if legs is not None:
-        for li, js in enumerate(legs):
-            js = list(js)
-            if js:
-                motors.add(js[0])
-            for j in js:
-                leg_joint[j] = li
-            # links between consecutive leg joints
-            for a, b in itertools.pairwise(js):
-                leg_link[a if b == a % n + 1 else b] = li
-
+def _canvas() -> tuple[Figure, Axes]:
     fig = plt.figure(figsize=(7.0, 7.0))
     ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
     ax.set_aspect("equal")
     ax.axis("off")
-    lim = 1.62
-    ax.set_xlim(-lim, lim)
-    ax.set_ylim(-lim, lim)
+    ax.set_xlim(-LIMIT, LIMIT)
+    ax.set_ylim(-LIMIT, LIMIT)
+    return fig, ax
 
-    # ---- block bands and marks
-    pad = 0.36
-    for kind, js in blocks:
-        u0 = js[0] - 1
-        u1 = u0 + len(js) - 1
-        edge = KIND_EDGE[kind]
-        _band(
-            ax,
-            kind,
-            u0 - pad,
-            u1 + pad,
-            n,
-            facecolor=KIND_FILL[kind],
-            edgecolor=edge,
-            lw=2.0 if kind in ("S", "L") else 1.4,
-            zorder=1,
-        )
-        mid = 0.5 * (u0 + u1)
-        if kind == "P":
-            _arc(ax, R_OUT + 0.05, u0 - pad + 0.02, u1 + pad - 0.02, n, color="k", lw=2.8, zorder=3)
-        if kind == "T":
-            for i in range(len(js) - 1):
-                _upright_text(
-                    ax,
-                    R_RING + 0.11,
-                    u0 + i + 0.5,
-                    n,
-                    "⊥",
-                    fontsize=15,
-                    color="k",
-                    zorder=5,
-                    fontweight="bold",
-                )
-        # block label outside
-        lab = ("B " if kind == "L" else "") + notation_text([(kind, js)], ee_link)
-        deg = _ang(mid, n)
-        x, y = _xy(R_OUT + 0.17, deg)
-        c, s_ = math.cos(math.radians(deg)), math.sin(math.radians(deg))
-        ax.text(
-            x,
-            y,
-            lab,
-            fontsize=12,
-            color=edge,
-            fontweight="bold",
-            zorder=5,
-            ha="left" if c > 0.3 else "right" if c < -0.3 else "center",
-            va="bottom" if s_ > 0.3 else "top" if s_ < -0.3 else "center",
-        )
 
-    # ---- links
-    for link in range(1, n + 1):
-        u0, u1 = link - 1, link
-        if link == ground_link:
-            th0, th1 = _ang(u1, n), _ang(u0, n)
-            ax.add_patch(
-                Wedge(
-                    (0, 0),
-                    R_RING + 0.055,
-                    th0,
-                    th1,
-                    width=0.11,
-                    facecolor="white",
-                    edgecolor="#333333",
-                    hatch="////",
-                    lw=1.0,
-                    zorder=2,
-                )
-            )
+def _block(ax: Axes, kind: str, js: Sequence[int], n: int, ee_link: int | None) -> None:
+    """One block: its band, its marks (overline for P, ⊥ for T) and its label outside."""
+    u0 = js[0] - 1
+    u1 = u0 + len(js) - 1
+    edge = KIND_EDGE[kind]
+    lw = 2.0 if kind in ("S", "L") else 1.4
+    _band(ax, kind, u0 - PAD, u1 + PAD, n, facecolor=KIND_FILL[kind], edgecolor=edge, lw=lw, zorder=1)
+    if kind == "P":
+        _arc(ax, R_OUT + 0.05, u0 - PAD + 0.02, u1 + PAD - 0.02, n, color="k", lw=2.8, zorder=3)
+    if kind == "T":
+        for i in range(len(js) - 1):
             _upright_text(
-                ax,
-                R_IN - 0.20,
-                link - 0.5,
-                n,
-                "ground",
-                fontsize=10,
-                color="#333333",
-                style="italic",
-                zorder=5,
+                ax, R_RING + 0.11, u0 + i + 0.5, n, "⊥", fontsize=15, color="k", zorder=5, fontweight="bold"
             )
-            continue
-        if link == ee_link:
-            _arc(ax, R_RING, u0, u1, n, color=EE_COLOUR, lw=9, zorder=3)
+    lab = ("B " if kind == "L" else "") + notation_text([(kind, js)], ee_link)
+    deg = _ang(0.5 * (u0 + u1), n)
+    x, y = _xy(R_OUT + 0.17, deg)
+    c, s_ = math.cos(math.radians(deg)), math.sin(math.radians(deg))
+    ax.text(
+        x,
+        y,
+        lab,
+        fontsize=12,
+        color=edge,
+        fontweight="bold",
+        zorder=5,
+        ha="left" if c > 0.3 else "right" if c < -0.3 else "center",
+        va="bottom" if s_ > 0.3 else "top" if s_ < -0.3 else "center",
+    )
+
+
+def _ground_link(ax: Axes, link: int, n: int) -> None:
+    """The ground link: a hatched wedge with the word ``ground`` inside the ring."""
+    ax.add_patch(
+        Wedge(
+            (0, 0),
+            R_RING + 0.055,
+            _ang(link, n),
+            _ang(link - 1, n),
+            width=0.11,
+            facecolor="white",
+            edgecolor="#333333",
+            hatch="////",
+            lw=1.0,
+            zorder=2,
+        )
+    )
+    _upright_text(
+        ax, R_IN - 0.20, link - 0.5, n, "ground", fontsize=10, color="#333333", style="italic", zorder=5
+    )
+
+
+def _links(ax: Axes, n: int, ee_link: int | None, ground_link: int | None, leg_link: dict[int, int]) -> None:
+    """Every link as an arc: the ground hatched, the end effector thick orange, legs coloured."""
+    for link in range(1, n + 1):
+        if link == ground_link:
+            _ground_link(ax, link, n)
+        elif link == ee_link:
+            _arc(ax, R_RING, link - 1, link, n, color=EE_COLOUR, lw=9, zorder=3)
             _upright_text(
                 ax,
                 R_IN - 0.13,
@@ -324,11 +251,13 @@ def draw_architecture(
                 fontweight="bold",
                 zorder=5,
             )
-            continue
-        colour = LEG_COLOURS[leg_link[link]] if link in leg_link else LINK_GREY
-        _arc(ax, R_RING, u0, u1, n, color=colour, lw=4.5, zorder=3)
+        else:
+            colour = LEG_COLOURS[leg_link[link]] if link in leg_link else LINK_GREY
+            _arc(ax, R_RING, link - 1, link, n, color=colour, lw=4.5, zorder=3)
 
-    # ---- joints
+
+def _joints(ax: Axes, n: int, motors: Sequence[int], leg_joint: dict[int, int]) -> None:
+    """Every joint as a numbered disc: motors filled red, leg joints rimmed in their leg's colour."""
     for j in range(1, n + 1):
         x, y = _xy(R_RING, _ang(j - 1, n))
         if j in motors:
@@ -339,34 +268,34 @@ def draw_architecture(
         ax.add_patch(Circle((x, y), 0.095, facecolor=face, edgecolor=edge, lw=2.0, zorder=6))
         ax.text(x, y, str(j), ha="center", va="center", fontsize=11, color=txt, fontweight="bold", zorder=7)
 
-    # ---- centre text
-    m = n - 5 if mobility is None else mobility
-    info = [f"n = {n} joints", f"M = {m}"]
+
+def _centre_lines(
+    n: int, mobility: int | None, ee_link: int | None, ground_link: int | None, notes: Sequence[str]
+) -> list[str]:
+    info = [f"n = {n} joints", f"M = {n - 5 if mobility is None else mobility}"]
     if ee_link is not None:
         info.append(f"end effector: link {ee_link}")
     if ground_link is not None:
         info.append(f"ground: link {ground_link}")
-    info += list(notes)
-    ax.text(0, 0, "\n".join(info), ha="center", va="center", fontsize=11, color="#333333", linespacing=1.6)
+    return info + list(notes)
 
-    # ---- title and legend
-    ax.set_title(title if title is not None else notation_text(blocks, ee_link), fontsize=14, pad=4)
-    handles: list[object] = []
-    kinds_used = []
-    for kind, _ in blocks:
-        if kind not in kinds_used:
-            kinds_used.append(kind)
-    for kind in kinds_used:
-        handles.append(
-            Patch(facecolor=KIND_FILL[kind], edgecolor=KIND_EDGE[kind], label=f"{kind}: {KIND_NAMES[kind]}")
-        )
+
+def _legend(
+    ax: Axes, blocks: Blocks, ee_link: int | None, ground_link: int | None, legs: bool, motors: bool
+) -> None:
+    """Block kinds in order of appearance, then the end effector, ground, legs and motors."""
+    handles: list[object] = [
+        Patch(facecolor=KIND_FILL[kind], edgecolor=KIND_EDGE[kind], label=f"{kind}: {KIND_NAMES[kind]}")
+        for kind in dict.fromkeys(kind for kind, _ in blocks)
+    ]
     if ee_link is not None:
         handles.append(Line2D([], [], color=EE_COLOUR, lw=6, label="end-effector link"))
     if ground_link is not None:
         handles.append(Patch(facecolor="white", edgecolor="#333333", hatch="////", label="ground link"))
-    if legs is not None:
+    if legs:
         handles.append(Line2D([], [], color=LEG_COLOURS[0], lw=4, label="leg 1"))
         handles.append(Line2D([], [], color=LEG_COLOURS[1], lw=4, label="leg 2"))
+    if motors:
         handles.append(
             Line2D(
                 [],
@@ -388,6 +317,89 @@ def draw_architecture(
         bbox_to_anchor=(0.5, 0.02),
         handlelength=2.2,
     )
+
+
+def draw_architecture(
+    blocks: Blocks,
+    ee_link: int | None,
+    path: str | Path,
+    ground_link: int | None = None,
+    motors: Sequence[int] | None = None,
+    title: str | None = None,
+    mobility: int | None = None,
+    notes: Sequence[str] = (),
+) -> Path:
+    """Draw the loop as a ring of joints with its blocks boxed and marked.
+
+    Parameters
+    ----------
+    blocks : sequence of (kind, joints)
+        Blocks in loop order; kind is ``P``, ``S``, ``T`` or ``L``; the joints of a block are
+        consecutive in the loop (``[6, 7, 1]`` is allowed), all blocks together hold 1..n.
+    ee_link : int or None
+        End-effector link (link i joins joints i and i + 1); None for a loop without one (a
+        structural group), which then has no legs.
+    path : str or Path
+        Output file; ``.png``, ``.svg`` or ``.pdf``.
+    ground_link : int, optional
+        Ground link; hatched, and the two legs (ground to end effector, both ways round the loop)
+        are coloured.
+    motors : sequence of int, optional
+        The driven joints, filled red; default, with a ground link and an end effector, the two
+        joints of the ground link (each leg's first joint).
+    title : str, optional
+        Figure title (default: the notation).
+    mobility : int, optional
+        Shown in the middle; default ``n - 5``.
+    notes : sequence of str
+        More lines for the middle (for example the end effector's DoF).
+
+    Returns
+    -------
+    Path
+        The written file.
+    """
+    n = _check(blocks, ee_link, ground_link)
+    path = Path(path)
+    if path.suffix.lower() not in SUFFIXES:
+        raise ValueError(f"unsupported picture format {path.suffix!r}: use .png, .svg or .pdf")
+    leg_link, leg_joint = _legs(n, ee_link, ground_link)
+    if motors is None:
+        motors = link_joints(ground_link, n)[::-1] if leg_joint and ground_link is not None else ()
+    if any(not 1 <= j <= n for j in motors):
+        raise ValueError(f"motors must be joints in 1..{n}, got {list(motors)}")
+    fig, ax = _canvas()
+    for kind, js in blocks:
+        _block(ax, kind, js, n, ee_link)
+    _links(ax, n, ee_link, ground_link, leg_link)
+    _joints(ax, n, motors, leg_joint)
+    info = _centre_lines(n, mobility, ee_link, ground_link, notes)
+    ax.text(0, 0, "\n".join(info), ha="center", va="center", fontsize=11, color="#333333", linespacing=1.6)
+    ax.set_title(title if title is not None else notation_text(blocks, ee_link), fontsize=14, pad=4)
+    _legend(ax, blocks, ee_link, ground_link, bool(leg_joint), bool(motors))
     fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.15)
     plt.close(fig)
     return path
+
+
+def draw_subject(
+    subject: LoopSubject, path: str | Path, ground: int | None, title: str | None = None
+) -> Path:
+    """Draw a resolved bonding, group or example, grounded at ``ground`` (checked; None: none).
+
+    The middle says the end effector's DoF at that ground (of M), or that the loop is a
+    structural group or not certified; the title defaults to the id and the notation.
+    """
+    notes = []
+    gc = subject.ground_choice(ground) if ground is not None else None
+    if gc is not None:
+        notes.append(f"ee DoF {gc.ee_dof} of {subject.mobility}")
+    if subject.kind == "group":
+        notes.append("structural group (Table 5)")
+    elif not subject.certified:
+        notes.append("not certified")
+    blocks = [(b.kind, list(b.joints)) for b in subject.loop.blocks]
+    head = title if title is not None else f"{subject.id}:   " + notation_text(blocks, subject.ee_link)
+    return draw_architecture(
+        blocks, subject.ee_link, path, ground_link=ground, title=head, mobility=subject.mobility, notes=notes
+    )
