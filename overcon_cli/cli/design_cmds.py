@@ -152,6 +152,7 @@ def enumerate_cmd(
     is_flag=True,
     help="Also check the candidates no relation covers (built from their printed conditions).",
 )
+@options.jobs_option
 @common
 @accepts(*BATCH)
 def verify_cmd(
@@ -164,6 +165,7 @@ def verify_cmd(
     seed: int,
     trials: int,
     include_uncertified: bool,
+    n_jobs: int,
 ) -> None:
     """Certify numerically that bondings move as claimed, with a witness geometry for each.
 
@@ -172,6 +174,7 @@ def verify_cmd(
     certified, 1 otherwise.
     """
     from overcon_cli.design.enumeration import NO_RELATION
+    from overcon_cli.design.parallel import certify_job, ordered_map
     from overcon_cli.design.verification import select_jobs
     from overcon_cli.output import views
     from overcon_cli.output.render import progress
@@ -192,8 +195,9 @@ def verify_cmd(
     try:
         with progress(len(jobs), "verifying") as bar:
             st.log(f"verifying {len(jobs)} loop(s), seed {seed}, {trials} geometries each")
-            for job in jobs:
-                c = job.run(seed, trials, shapes)
+            for job, c in zip(
+                jobs, ordered_map(certify_job, (seed, trials, shapes), jobs, n_jobs), strict=True
+            ):
                 st.log(f"{job.id}: {'certified' if c.certified else 'not certified'}")
                 ok &= c.certified
                 views.add_verdict(writer, job, c)

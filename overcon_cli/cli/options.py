@@ -24,6 +24,7 @@ __all__ = [
     "complete_ids",
     "complete_ids_or_files",
     "conditions_option",
+    "jobs_option",
     "mobilities",
     "mobility_option",
     "output_file",
@@ -221,6 +222,26 @@ def output_file(help_text: str, allow_dash: bool = False) -> Callable[[F], F]:
         help=help_text,
     )
 
+
+def _jobs(_: click.Context, __: click.Parameter, value: str) -> int:
+    from overcon_cli.design.parallel import resolve_jobs
+
+    try:
+        return resolve_jobs(value)
+    except ValueError:
+        raise click.BadParameter(f"must be a positive integer or 'auto', got {value!r}") from None
+
+
+jobs_option = click.option(
+    "-j",
+    "--jobs",
+    "n_jobs",
+    default="1",
+    show_default=True,
+    metavar="N|auto",
+    callback=_jobs,
+    help="Worker processes (auto: one per core); records still come in input order.",
+)
 
 no_cache_option = click.option(
     "--no-cache", is_flag=True, help="Recompute every certificate instead of reading the on-disk cache."

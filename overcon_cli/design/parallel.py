@@ -1,0 +1,173 @@
+"""An ordered, bounded map over a pool of worker processes (``-j/--jobs`` of batch commands).
+
+:func:`ordered_map` applies ``fn(context, item)`` to every item of an iterable on ``jobs``
+processes and yields the results **in input order** as soon as each is next in line, with at
+most a fixed window of items in flight: the input is read lazily and never listed, so a batch of
+any length runs in bounded memory. ``context`` (a catalog, a seed) is sent once to each worker,
+not with every item. ``jobs == 1`` runs in this process, exactly as a plain loop.
+
+Workers ignore SIGINT: Ctrl-C reaches this process alone, which stops the pool (its workers are
+terminated, nothing is left running) and lets the ``KeyboardInterrupt`` through; a consumer that
+stops early (a closed pipe) stops the pool the same way. A worker process that dies (killed, out
+of memory) does not end the batch: each item that was in flight then gets ``on_crash(item, why)``
+and a fresh pool takes the rest.
+
+>>> list(ordered_map(_power, 2, range(5), jobs=1))
+[0, 1, 4, 9, 16]
+"""
+
+from __future__ import annotations
+
+import os
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
+from typing import TYPE_CHECKING, Any, TypeVar
+
+if TYPE_CHECKING:
+    from overcon_cli.design.certification import Certification
+    from overcon_cli.design.verification import Job
+
+__all__ = ["CHUNK", "WINDOW_PER_JOB", "certify_job", "ordered_map", "resolve_jobs"]
+
+T = TypeVar("T")
+R = TypeVar("R")
+C = TypeVar("C")
+
+CHUNK = 8  #: items per task (one round trip to a worker)
+WINDOW_PER_JOB = 4  #: tasks in flight per worker: enough to keep each one busy
+_context: Any = None  # the worker's copy of ``context``
+
+
+def resolve_jobs(value: str | int) -> int:
+    """``auto`` -> the cores this process may use; else a positive integer.
+
+    >>> resolve_jobs("3"), resolve_jobs("auto") >= 1
+    (3, True)
+    """
+    if value == "auto":
+        try:
+            return max(1, len(os.sched_getaffinity(0)))
+        except (AttributeError, OSError):
+            return os.cpu_count() or 1
+    n = int(value)
+    if n < 1:
+        raise ValueError(f"must be a positive integer or 'auto', got {value!r}")
+    return n
+
+
+def _power(context: int, x: int) -> int:
+    return int(x**context)
+
+
+def _init(context: Any) -> None:
+    """Worker start-up: keep ``context``; leave Ctrl-C to the parent."""
+    import signal
+
+    global _context
+    _context = context
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _run_chunk(fn: Callable[[Any, Any], Any], items: list[Any]) -> list[Any]:
+    return [fn(_context, x) for x in items]
+
+
+def _chunks(items: Iterable[T], size: int) -> Iterator[list[T]]:
+    chunk: list[T] = []
+    for x in items:
+        chunk.append(x)
+        if len(chunk) == size:
+            yield chunk
+            chunk = []
+    if chunk:
+        yield chunk
+
+
+def _pool(jobs: int, context: Any, fn_module: str) -> Any:
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+    ctx = multiprocessing.get_context(method)
+    if method == "forkserver":
+        ctx.set_forkserver_preload(["numpy", fn_module])
+    return ProcessPoolExecutor(max_workers=jobs, mp_context=ctx, initializer=_init, initargs=(context,))
+
+
+def _stop(pool: Any) -> None:
+    """Stop ``pool`` now: cancel what has not started, terminate the workers."""
+    procs = list(getattr(pool, "_processes", {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in procs:
+        if p.is_alive():
+            p.terminate()
+    for p in procs:
+        p.join(5)
+
+
+def ordered_map(
+    fn: Callable[[C, T], R],
+    context: C,
+    items: Iterable[T],
+    jobs: int,
+    on_crash: Callable[[T, str], R] | None = None,
+    chunk: int = CHUNK,
+) -> Iterator[R]:
+    """``fn(context, item)`` for every item, in input order, on ``jobs`` worker processes.
+
+    Parameters
+    ----------
+    fn : callable
+        A module-level function (it is sent to the workers by name); it should not raise for an
+        item (an exception ends the map, as in a plain loop).
+    context : object
+        Sent once to each worker (picklable).
+    items : iterable
+        Read lazily, at most ``jobs * WINDOW_PER_JOB * chunk`` items ahead of the consumer.
+    jobs : int
+        Worker processes; 1 runs in this process.
+    on_crash : callable, optional
+        The result of an item whose worker died; without it a dead worker ends the map
+        (``concurrent.futures.process.BrokenProcessPool``).
+    chunk : int
+        Items per task.
+    """
+    if jobs <= 1:
+        for x in items:
+            yield fn(context, x)
+        return
+    from concurrent.futures.process import BrokenProcessPool
+
+    todo = _chunks(items, chunk)
+    window = jobs * WINDOW_PER_JOB
+    pool = _pool(jobs, context, fn.__module__)
+    flying: deque[tuple[list[T], Any]] = deque()
+    try:
+        while True:
+            try:
+                while len(flying) < window and (nxt := next(todo, None)) is not None:
+                    flying.append((nxt, None))  # listed first: a submit that fails loses it too
+                    flying[-1] = (nxt, pool.submit(_run_chunk, fn, nxt))
+                if not flying:
+                    return
+                results = flying[0][1].result()
+                flying.popleft()
+            except BrokenProcessPool as exc:
+                if on_crash is None:
+                    raise
+                why = f"a worker process died ({exc})"
+                lost = [b for b, _ in flying]
+                flying.clear()
+                _stop(pool)
+                pool = _pool(jobs, context, fn.__module__)
+                results = [on_crash(x, why) for b in lost for x in b]
+            yield from results
+    finally:
+        _stop(pool)
+
+
+def certify_job(context: tuple[int, int, dict[str, Any]], job: Job) -> Certification:
+    """``verify``'s work for one job: ``context`` is (seed, trials, shapes), the shapes cache
+    shared by the jobs one process certifies (each worker fills its own copy)."""
+    seed, trials, shapes = context
+    return job.run(seed, trials, shapes)
