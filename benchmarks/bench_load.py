@@ -5,16 +5,21 @@ by ``overcon synth-rrrs`` (every tenth moved off its family, so not mobile), eac
 name, plus about 5 % bad ones (missing or unknown keys, NaN, duplicate keys, an alias bomb, deep
 nesting, a huge integer, an octal-looking number, a NUL byte, invalid UTF-8, an empty file, a
 sparse 2 MiB file, a directory and a FIFO). Then runs ``overcon --format jsonl check-rrrs`` and
-``overcon --format json check-rrrs`` once each over all of them, and prints the wall time, the
-files per second and the child's peak RSS. Output goes to a file, never into this process.
+``overcon --format json check-rrrs`` over all of them at ``-j 1`` and at ``-j 2`` (``--jobs``),
+and prints the wall time, the files per second and the child's peak RSS of each run, and the
+speed-up of each ``-j`` over ``-j 1`` (goal: 10 000 files in < 10 s and >= 1.7x at ``-j 2`` on
+2 cores). The load average is printed beside the figures (the machine may be shared). Output
+goes to a file, never into this process.
 
 Peak RSS is the child's own high-water mark (``VmHWM`` in ``/proc/PID/status``, polled every
-10 ms), so that a fork's copy of this process does not count; the ``wait4`` figure
+10 ms; the pool's workers are separate processes and not counted), so that a fork's copy of
+this process does not count; the ``wait4`` figure
 (``ru_maxrss``) is printed beside it and may include that copy. Target: < 300 MB. The run also
 checks one record per file, in order, each good file with its expected verdict (its template's
 verdict alone) and each bad one with an error, and the exit code 2.
 
-Run: ``python benchmarks/bench_load.py [N] [--overcon CMD] [--dir DIR] [--keep] [--samples S]``.
+Run: ``python benchmarks/bench_load.py [N] [--jobs 1,2] [--formats jsonl,json] [--overcon CMD]
+[--dir DIR] [--keep] [--samples S]``.
 Exit status 0 when both runs meet the target and every check holds.
 """
 
@@ -175,6 +180,38 @@ def check_records(out_path: Path, fmt: str, files: list[tuple[str, str | None]])
     return ""
 
 
+def run_once(
+    overcon: list[str],
+    fmt: str,
+    jobs: str,
+    names: list[str],
+    files: list[tuple[str, str | None]],
+    root: Path,
+    args: argparse.Namespace,
+) -> tuple[bool, float]:
+    """One ``check-rrrs`` run over every file: (target met and every check held, files/s)."""
+    bad = sum(v is None for _, v in files)
+    out_path = root / f"_out.{fmt}"
+    argv = [*overcon, "--format", fmt, "check-rrrs", "-j", jobs, "--samples", str(args.samples), *names]
+    code, seconds, hwm, maxrss, stderr = measure(argv, root, out_path)
+    problem = check_records(out_path, fmt, files)
+    lines = stderr.splitlines()
+    if "Traceback" in stderr:
+        problem = problem or "a traceback on stderr"
+    elif len(lines) != bad:
+        problem = problem or f"{len(lines)} stderr lines for {bad} bad files"
+    if code != (2 if bad else 1):
+        problem = problem or f"exit {code}"
+    passed = not problem and hwm < args.limit_mb
+    print(
+        f"  --format {fmt:5s} -j {jobs}: {seconds:7.2f} s, {len(files) / seconds:6.0f} files/s, "
+        f"peak RSS {hwm:6.1f} MB (wait4 {maxrss:.1f} MB), exit {code}, load {os.getloadavg()[0]:.2f}, "
+        f"{problem or 'one record per file, verdicts as expected'} -> {'PASS' if passed else 'FAIL'}"
+    )
+    out_path.unlink()
+    return passed, len(files) / seconds
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description="Load benchmark of overcon check-rrrs (see the module doc).")
     ap.add_argument("n", nargs="?", type=int, default=10_000, help="number of files (default 10 000)")
@@ -184,6 +221,7 @@ def main() -> None:
     ap.add_argument("--samples", type=int, default=3600, help="--samples of check-rrrs (default 3600)")
     ap.add_argument("--limit-mb", type=float, default=300.0, help="peak RSS target (default 300 MB)")
     ap.add_argument("--formats", default="jsonl,json")
+    ap.add_argument("--jobs", default="1,2", help="-j values to run, comma-separated (default 1,2)")
     args = ap.parse_args()
     overcon = shlex.split(args.overcon) if args.overcon else [sys.executable, "-m", "overcon_cli"]
     root = Path(args.dir) if args.dir else Path(tempfile.mkdtemp(prefix="overcon-bench-load-"))
@@ -197,30 +235,18 @@ def main() -> None:
         print(
             f"bench_load: {len(files)} files in {root} ({len(files) - bad} good, {mobile} of them "
             f"mobile; {bad} bad), written in {time.perf_counter() - t:.1f} s; "
-            f"target peak RSS < {args.limit_mb:.0f} MB"
+            f"target peak RSS < {args.limit_mb:.0f} MB; {os.cpu_count()} cores, load {os.getloadavg()[0]:.2f}"
         )
         names = [name for name, _ in files]
         for fmt in args.formats.split(","):
-            out_path = root / f"_out.{fmt}"
-            argv = [*overcon, "--format", fmt, "check-rrrs", "--samples", str(args.samples), *names]
-            code, seconds, hwm, maxrss, stderr = measure(argv, root, out_path)
-            problem = check_records(out_path, fmt, files)
-            lines = stderr.splitlines()
-            if "Traceback" in stderr:
-                problem = problem or "a traceback on stderr"
-            elif len(lines) != bad:
-                problem = problem or f"{len(lines)} stderr lines for {bad} bad files"
-            if code != (2 if bad else 1):
-                problem = problem or f"exit {code}"
-            passed = not problem and hwm < args.limit_mb
-            ok &= passed
-            print(
-                f"  --format {fmt:5s}: {seconds:7.2f} s, {len(files) / seconds:6.0f} files/s, "
-                f"peak RSS {hwm:6.1f} MB (wait4 {maxrss:.1f} MB), exit {code}, "
-                f"{problem or 'one record per file, verdicts as expected'} "
-                f"-> {'PASS' if passed else 'FAIL'}"
-            )
-            out_path.unlink()
+            rates: dict[str, float] = {}
+            for jobs in args.jobs.split(","):
+                passed, rates[jobs] = run_once(overcon, fmt, jobs, names, files, root, args)
+                ok &= passed
+            if "1" in rates:
+                for jobs, rate in rates.items():
+                    if jobs != "1":
+                        print(f"  --format {fmt:5s}: speed-up at -j {jobs}: {rate / rates['1']:.2f}x")
     finally:
         if not args.keep:
             shutil.rmtree(root, ignore_errors=True)

@@ -8,7 +8,12 @@ peak RSS (``VmHWM`` of the ``overcon`` process, workers not included: it stays f
 large the grid) and the outcome counts; then the ratio of the two rates. The two runs must write
 identical records (checked). The machine is shared: the load average is printed with the figures.
 
-Run: ``python benchmarks/bench_sweep.py [--large] [--points N] [--workers 1,2] [--keep]``.
+``--flat N`` measures the driver's memory over a grid of N points instead: bennett-spherical
+at ``alpha24 = 0`` (hinges 1 and 2 coaxial, so every point is a quick ``no-member``) through the
+same Dask path, so that 10^6 or 10^7 records stream back in minutes; its peak RSS against a
+small grid's shows that the driver does not grow with the grid.
+
+Run: ``python benchmarks/bench_sweep.py [--large] [--points N] [--workers 1,2] [--flat N] [--keep]``.
 """
 
 from __future__ import annotations
@@ -73,6 +78,19 @@ def digest(out: Path) -> str:
     return h.hexdigest()[:16]
 
 
+def flat(points: int, samples: int) -> None:
+    """Driver peak RSS for a grid of 10^4 and of ``points`` quick no-member points, 2 workers."""
+    root = Path(tempfile.mkdtemp(prefix="overcon-bench-sweep-flat-"))
+    try:
+        for n in (10**4, points):
+            grid = ["--set", "alpha24=0", "--vary", f"h=-1:1:{n}"]
+            doc, wall, hwm = run(2, grid, root / str(n), samples)
+            print(f"  flat: {doc['points']} no-member points in {wall:.1f} s, driver peak RSS {hwm:.1f} MiB")
+            shutil.rmtree(root / str(n))
+    finally:
+        shutil.rmtree(root, ignore_errors=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(
         description="overcon sweep throughput on 1 and 2 workers (see the module doc)"
@@ -82,7 +100,11 @@ def main() -> None:
     ap.add_argument("--workers", default="1,2", help="worker counts to run, comma-separated (default 1,2)")
     ap.add_argument("--samples", type=int, default=360)
     ap.add_argument("--keep", action="store_true", help="keep the scratch directories")
+    ap.add_argument("--flat", type=int, default=None, help="driver memory over N no-member points")
     args = ap.parse_args()
+    if args.flat:
+        flat(args.flat, args.samples)
+        return
     points = args.points or (10**6 if args.large else 10**5)
     grid = _grid(points)
     root = Path(tempfile.mkdtemp(prefix="overcon-bench-sweep-"))
