@@ -142,7 +142,32 @@ def _connect(distributed: Any, address: str, timeout: float) -> Any:
         raise SweepSpecError(
             f"--scheduler {address}: the scheduler has no worker (waited {timeout:g} s)"
         ) from None
+    why = _foreign_workers(client)
+    if why:
+        client.close()
+        raise SweepSpecError(f"--scheduler {address}: {why}")
     return client
+
+
+def overcon_version() -> str:
+    """The version of overcon this process runs (asked of every worker before a sweep)."""
+    from overcon_cli import __version__
+
+    return __version__
+
+
+def _foreign_workers(client: Any) -> str:
+    """Why the workers cannot run this sweep ('' when each runs this version of overcon)."""
+    mine = overcon_version()
+    try:
+        theirs = client.run(overcon_version)
+    except Exception as exc:  # the workers cannot even import overcon
+        return f"the workers cannot run overcon ({type(exc).__name__}: {escape_for_line(str(exc), 120)})"
+    other = {w: v for w, v in theirs.items() if v != mine}
+    if other:
+        w, v = next(iter(other.items()))
+        return f"worker {w} runs overcon {v}, this is {mine}: the records would not be comparable"
+    return ""
 
 
 def _distributed() -> Any:
