@@ -1,18 +1,12 @@
 """A hardened reader for small YAML input files (parameter files, catalogs).
 
-Depends only on PyYAML and the standard library; never prints.
+Depends only on PyYAML and the standard library; never prints. Files are read by
+:mod:`overcon_cli.data.files` (regular files only, at most 1 MiB, strict UTF-8), plain scalars
+resolved by :mod:`overcon_cli.data.yaml_scalars` (YAML 1.2 numbers, with the refusals listed
+there).
 
 Rules
 -----
-File (:func:`read_bytes`, :func:`read_document`)
-    Regular files only: a directory, FIFO, character or block device or socket is refused after
-    ``os.stat`` and before any ``open``; the file is then opened with ``O_NONBLOCK`` (a file swapped
-    for a FIFO between the two calls cannot block) and checked again with ``os.fstat``. The size
-    is checked before reading (``max_bytes``, default :data:`MAX_BYTES` = 1 MiB) and at most
-    ``max_bytes + 1`` bytes are ever read, so a file that grows meanwhile is caught too.
-Text (:func:`decode_utf8`)
-    Strict UTF-8 (overlong forms and encoded surrogates are errors); NUL bytes are refused with
-    their offset; one leading byte-order mark is dropped; UTF-16/32 files are named as such.
 YAML (:func:`parse_text`)
     Parsed by a :class:`yaml.SafeLoader` subclass (:class:`StrictSafeLoader`, or its libyaml twin
     :class:`StrictCSafeLoader` when available; both take only *events* from the parser and build
@@ -30,31 +24,6 @@ YAML (:func:`parse_text`)
     * strings must not contain NUL or lone surrogates (also not through ``"\\0"``/``"\\ud800"``);
     * the result holds only ``dict`` (str keys), ``list``, ``str``, ``int``, ``float``, ``bool``
       and ``None``.
-
-Plain scalars (numbers the way a user means them)
-    YAML 1.2 core schema, with one deliberate refusal:
-
-    ==========================  ===================================================================
-    ``~ null Null NULL``, empty  ``None``
-    ``true True TRUE`` ...       ``bool`` (``yes no on off y n`` stay strings, as in YAML 1.2)
-    ``12 -3 +0``                 ``int``
-    ``040 -007 00``              **error**: a leading zero means octal (32) to YAML 1.1 readers
-                                 such as PyYAML's own loaders, but decimal (40) to YAML 1.2
-                                 readers; since the same file gives different numbers in
-                                 different tools, it is refused: write ``40`` (or ``0o40``).
-    ``0o17 0x1F``                ``int`` (1.2 core octal and hexadecimal, unambiguous)
-    ``1e308 1E5 .5 -2. 6.02e23`` ``float`` (a dot is not needed, unlike YAML 1.1)
-    ``1:30``                     the string ``'1:30'`` (no sexagesimal 90)
-    ``1_000``                    the string ``'1_000'`` (no digit separators: YAML 1.2 has none,
-                                 and a string can never be silently taken for a number; a caller
-                                 expecting a number reports "must be a number, got '1_000'")
-    ``2001-12-14``               the string (no timestamps)
-    ``1e400 -1e400``             **error**: overflows to infinity
-    ``1e-400``                   **error**: a non-zero number that underflows to 0.0
-    integer beyond float range   **error** (``|n| > 1.797e308``; checked before conversion, so
-                                 10 000 digits cost nothing and never hit Python's int limits)
-    ``.inf -.inf .nan``          **error** unless ``allow_nonfinite=True``
-    ==========================  ===================================================================
 
 Errors
     Every refusal raises :class:`InputFileError` ``(path, key, reason)`` whose message is one
@@ -74,12 +43,8 @@ overcon_cli.model.errors.InputError: p.yaml: a: duplicate key (first at line 1, 
 
 from __future__ import annotations
 
-import errno
-import os
 import re
-import stat
-import sys
-from typing import TYPE_CHECKING, Any, Union
+from typing import TYPE_CHECKING, Any
 
 import yaml
 from yaml.events import (
@@ -95,6 +60,10 @@ from yaml.events import (
     StreamStartEvent,
 )
 
+from overcon_cli.data.files import MAX_BYTES, PathArg, decode_utf8, file_label, read_bytes
+from overcon_cli.data.yaml_scalars import ScalarError, quote, resolve_plain
+from overcon_cli.model.errors import InputError, escape_for_line, short_repr
+
 __all__ = [
     "MAX_BYTES",
     "MAX_DEPTH",
@@ -107,283 +76,15 @@ __all__ = [
     "read_document",
 ]
 
-from overcon_cli.model.errors import InputError, escape_for_line, short_repr
-
-MAX_BYTES = 1 << 20  #: default size limit of an input file: 1 MiB
 MAX_DEPTH = 20  #: default limit of nested collections
 MAX_NODES = 100_000  #: default limit of scalars plus collections in one document
-VALUE_LIMIT = 60
 
-PathArg = Union[str, bytes, "os.PathLike[str]", "os.PathLike[bytes]"]
-
-
-def _label(path: object) -> str:
-    if isinstance(path, (bytes, bytearray)):
-        return os.fsdecode(bytes(path))
-    if isinstance(path, os.PathLike):
-        return _label(os.fspath(path))
-    return path if isinstance(path, str) else repr(path)
-
-
-def _quote(text: str) -> str:
-    return "'" + escape_for_line(text, VALUE_LIMIT) + "'"
-
-
-# ------------------------------------------------------------------------------ files
-
-_FILE_KINDS = (
-    (stat.S_ISDIR, "a directory"),
-    (stat.S_ISFIFO, "a FIFO (named pipe)"),
-    (stat.S_ISCHR, "a character device"),
-    (stat.S_ISBLK, "a block device"),
-    (stat.S_ISSOCK, "a socket"),
-)
-_ERRNO_REASONS = {
-    errno.ENOENT: "file not found",
-    errno.EACCES: "permission denied",
-    errno.EPERM: "permission denied",
-    errno.ENAMETOOLONG: "file name too long",
-    errno.ELOOP: "too many levels of symbolic links",
-    errno.ENOTDIR: "a component of the path is not a directory",
-    errno.EISDIR: "not a regular file (a directory)",
-}
-
-
-def _not_regular(mode: int) -> str:
-    for test, name in _FILE_KINDS:
-        if test(mode):
-            return f"not a regular file ({name})"
-    return "not a regular file"
-
-
-def _os_reason(exc: OSError, path: PathArg) -> str:
-    if exc.errno == errno.ENOENT:
-        try:
-            if stat.S_ISLNK(os.lstat(path).st_mode):
-                return "broken symbolic link (its target does not exist)"
-        except (OSError, ValueError):
-            pass
-    reason = _ERRNO_REASONS.get(exc.errno or 0)
-    if reason is None:
-        reason = f"cannot read: {os.strerror(exc.errno) if exc.errno else type(exc).__name__}"
-    return reason
-
-
-def _size(n: int) -> str:
-    return f"{n} bytes" if n < 1 << 20 or n % (1 << 20) else f"{n >> 20} MiB"
-
-
-def read_bytes(path: PathArg, max_bytes: int = MAX_BYTES) -> bytes:
-    """Read a regular file of at most ``max_bytes`` bytes, never blocking and never reading more.
-
-    Parameters
-    ----------
-    path : str, bytes or path-like
-        The file.
-    max_bytes : int
-        Size limit; at most ``max_bytes + 1`` bytes are read.
-
-    Returns
-    -------
-    bytes
-        The file's content.
-
-    Raises
-    ------
-    InputFileError
-        When the file is missing, unreadable, not a regular file (directory, FIFO, device,
-        socket) or larger than ``max_bytes``.
-    """
-    label = _label(path)
-    limit_text = _size(max_bytes)
-    try:
-        st = os.stat(path)
-    except OSError as exc:
-        raise InputError(label, None, _os_reason(exc, path)) from None
-    except ValueError:  # embedded NUL in the name
-        raise InputError(label, None, "invalid file name (contains a NUL character)") from None
-    if not stat.S_ISREG(st.st_mode):
-        raise InputError(label, None, _not_regular(st.st_mode))
-    if st.st_size > max_bytes:
-        raise InputError(label, None, f"file too large ({_size(st.st_size)}; the limit is {limit_text})")
-    flags = (
-        os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0) | getattr(os, "O_CLOEXEC", 0)
-    )
-    try:
-        fd = os.open(path, flags)
-    except OSError as exc:
-        raise InputError(label, None, _os_reason(exc, path)) from None
-    try:
-        st = os.fstat(fd)
-        if not stat.S_ISREG(st.st_mode):  # replaced between stat and open
-            raise InputError(label, None, _not_regular(st.st_mode))
-        if st.st_size > max_bytes:
-            raise InputError(label, None, f"file too large ({_size(st.st_size)}; the limit is {limit_text})")
-        data = _read_at_most(fd, max_bytes + 1)
-    except OSError as exc:
-        raise InputError(label, None, _os_reason(exc, path)) from None
-    finally:
-        os.close(fd)
-    if len(data) > max_bytes:
-        raise InputError(label, None, f"file too large (more than {limit_text})")
-    return data
-
-
-def _read_at_most(fd: int, n: int) -> bytes:
-    """Read until end of file or ``n`` bytes, whichever comes first."""
-    chunks: list[bytes] = []
-    remaining = n
-    while remaining > 0:
-        chunk = os.read(fd, min(remaining, 1 << 16))
-        if not chunk:
-            break
-        chunks.append(chunk)
-        remaining -= len(chunk)
-    return b"".join(chunks)
-
-
-_BOMS = (
-    (b"\x00\x00\xfe\xff", "UTF-32"),
-    (b"\xff\xfe\x00\x00", "UTF-32"),
-    (b"\xfe\xff", "UTF-16"),
-    (b"\xff\xfe", "UTF-16"),
-)
-
-
-def decode_utf8(data: bytes, label: str) -> str:
-    """Decode strictly as UTF-8, refusing NUL bytes and dropping one leading byte-order mark.
-
-    Raises
-    ------
-    InputFileError
-        For a NUL byte, a UTF-16/32 byte-order mark or any invalid UTF-8 sequence (with offset
-        and line).
-    """
-    for bom, name in _BOMS:
-        if data.startswith(bom):
-            raise InputError(label, None, f"the file is {name} encoded; only UTF-8 is accepted")
-    nul = data.find(b"\x00")
-    if nul >= 0:
-        line = data.count(b"\n", 0, nul) + 1
-        raise InputError(label, None, f"NUL byte at offset {nul} (line {line}): not a text file")
-    try:
-        text = data.decode("utf-8", "strict")
-    except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        bad = data[exc.start : min(exc.end, exc.start + 4)].hex(" ")
-        raise InputError(
-            label, None, f"not valid UTF-8: byte(s) {bad} at offset {exc.start} (line {line})"
-        ) from None
-    return text.removeprefix("\ufeff")
-
-
-def read_document(
-    path: PathArg,
-    max_bytes: int = MAX_BYTES,
-    *,
-    max_depth: int = MAX_DEPTH,
-    max_nodes: int = MAX_NODES,
-    allow_nonfinite: bool = False,
-    fast: bool = True,
-) -> object:
-    """Read one YAML document from a regular file under all the rules of this module.
-
-    Parameters
-    ----------
-    path : str, bytes or path-like
-        The file; its name (decoded with ``os.fsdecode``) labels every error.
-    max_bytes : int
-        Size limit in bytes (default 1 MiB).
-    max_depth, max_nodes, allow_nonfinite, fast
-        See :func:`parse_text`.
-
-    Returns
-    -------
-    object
-        ``None`` for an empty document, else a plain ``dict``/``list``/``str``/``int``/``float``/
-        ``bool`` tree.
-
-    Raises
-    ------
-    InputFileError
-        For every problem with the file, its encoding or its YAML (never another exception).
-    """
-    label = _label(path)
-    text = decode_utf8(read_bytes(path, max_bytes), label)
-    return parse_text(
-        text, label, max_depth=max_depth, max_nodes=max_nodes, allow_nonfinite=allow_nonfinite, fast=fast
-    )
-
-
-# ------------------------------------------------------------------------------- YAML
-
-_NULLS = frozenset({"", "~", "null", "Null", "NULL"})
-_TRUE = frozenset({"true", "True", "TRUE"})
-_FALSE = frozenset({"false", "False", "FALSE"})
-_INT_RE = re.compile(r"[-+]?[0-9]+")
-_OCT_RE = re.compile(r"0o[0-7]+")
-_HEX_RE = re.compile(r"0x[0-9a-fA-F]+")
-_FLOAT_RE = re.compile(r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?")
-_INF_RE = re.compile(r"[-+]?\.(?:inf|Inf|INF)")
-_NAN_RE = re.compile(r"\.(?:nan|NaN|NAN)")
-_NONZERO_RE = re.compile(r"[1-9]")
 _BAD_CHAR_RE = re.compile("[\x00\ud800-\udfff]")
-_MAX_INT = int(sys.float_info.max)
-_MAX_DIGITS = 310  # more decimal digits than any integer inside float range
 _TAG = "tag:yaml.org,2002:"
 _SCALAR_TAGS = frozenset({"!", _TAG + "str"})
 _SEQ_TAGS = frozenset({"!", _TAG + "seq"})
 _MAP_TAGS = frozenset({"!", _TAG + "map"})
 _UNSET: Any = object()
-
-
-class _ScalarError(Exception):
-    """A plain scalar that must be refused (reason only)."""
-
-
-def _resolve_plain(text: str, allow_nonfinite: bool) -> object:
-    """YAML 1.2 core resolution of an untagged plain scalar, with the refusals of the module."""
-    if text in _NULLS:
-        return None
-    if text in _TRUE:
-        return True
-    if text in _FALSE:
-        return False
-    first = text[0]
-    if not (first.isdigit() or first in "+-."):
-        return text
-    if _INT_RE.fullmatch(text):
-        digits = text.lstrip("+-")
-        if len(digits) > 1 and digits[0] == "0":
-            raise _ScalarError(
-                f"ambiguous number {_quote(text)}: a leading zero is octal in YAML 1.1 and decimal "
-                f"in YAML 1.2; write it without the zero (or 0o... for octal, or quote it for text)"
-            )
-        value = int(text) if len(digits) <= _MAX_DIGITS else None
-        if value is None or abs(value) > _MAX_INT:
-            raise _ScalarError(
-                f"integer out of range ({len(digits)} digits; the limit is about 1.8e308): {_quote(text)}"
-            )
-        return value
-    if _OCT_RE.fullmatch(text) or _HEX_RE.fullmatch(text):
-        if len(text) > 2 + 4 * _MAX_DIGITS:
-            raise _ScalarError(f"integer out of range: {_quote(text)}")
-        value = int(text[2:], 8 if text[1] == "o" else 16)
-        if value > _MAX_INT:
-            raise _ScalarError(f"integer out of range: {_quote(text)}")
-        return value
-    if _FLOAT_RE.fullmatch(text):
-        number = float(text)
-        if number in (float("inf"), float("-inf")):
-            raise _ScalarError(f"number out of range (overflows to infinity): {_quote(text)}")
-        if number == 0.0 and _NONZERO_RE.search(re.split("[eE]", text, maxsplit=1)[0]):
-            raise _ScalarError(f"number out of range (a non-zero value that underflows to 0): {_quote(text)}")
-        return number
-    if _INF_RE.fullmatch(text) or _NAN_RE.fullmatch(text):
-        if not allow_nonfinite:
-            raise _ScalarError(f"non-finite number {_quote(text)} is not allowed")
-        return float(text.replace(".", "", 1))
-    return text
 
 
 def _short_tag(tag: str) -> str:
@@ -486,14 +187,7 @@ class _StrictBuilder:
         nodes = 0
         while True:
             event = self.get_event()
-            if isinstance(event, AliasEvent):
-                raise self._fail(
-                    f"aliases (*{escape_for_line(event.anchor, 40)}) are not allowed ({self._at(event)})"
-                )
-            if getattr(event, "anchor", None) is not None:
-                raise self._fail(
-                    f"anchors (&{escape_for_line(event.anchor, 40)}) are not allowed ({self._at(event)})"
-                )
+            self._refuse_references(event)
             if isinstance(event, (ScalarEvent, MappingStartEvent, SequenceStartEvent)):
                 nodes += 1
                 if nodes > self.max_nodes:
@@ -501,16 +195,7 @@ class _StrictBuilder:
             if isinstance(event, ScalarEvent):
                 done = self._scalar(event)
             elif isinstance(event, (MappingStartEvent, SequenceStartEvent)):
-                is_map = isinstance(event, MappingStartEvent)
-                tag = event.tag
-                if tag is not None and tag not in (_MAP_TAGS if is_map else _SEQ_TAGS):
-                    raise self._fail(f"tag {_quote(_short_tag(tag))} is not allowed ({self._at(event)})")
-                if stack and stack[-1].is_map and stack[-1].key is _UNSET:
-                    kind = "a mapping" if is_map else "a list"
-                    raise self._fail(f"mapping keys must be strings, got {kind} ({self._at(event)})")
-                if len(stack) >= self.max_depth:
-                    raise self._fail(f"nested deeper than {self.max_depth} levels ({self._at(event)})")
-                stack.append(_Frame(is_map))
+                self._open(event)
                 continue
             elif isinstance(event, (MappingEndEvent, SequenceEndEvent)):
                 done = stack.pop().container
@@ -518,25 +203,53 @@ class _StrictBuilder:
                 raise self._fail(f"unexpected YAML event {type(event).__name__}")
             if not stack:
                 return done
-            top = stack[-1]
-            if not top.is_map:
-                top.container.append(done)
-            elif top.key is _UNSET:
-                if not isinstance(done, str):
-                    raise self._fail(
-                        f"mapping keys must be strings, got {short_repr(done)} ({self._at(event)}; quote it)"
-                    )
-                line = event.start_mark.line + 1 if event.start_mark is not None else 0
-                if done in top.lines:
-                    raise self._fail(
-                        f"duplicate key (first at line {top.lines[done]}, again at line {line})",
-                        self._path_with(done),
-                    )
-                top.lines[done] = line
-                top.key = done
-            else:
-                top.container[top.key] = done
-                top.key = _UNSET
+            self._attach(done, event)
+
+    def _refuse_references(self, event: Any) -> None:
+        if isinstance(event, AliasEvent):
+            raise self._fail(
+                f"aliases (*{escape_for_line(event.anchor, 40)}) are not allowed ({self._at(event)})"
+            )
+        if getattr(event, "anchor", None) is not None:
+            raise self._fail(
+                f"anchors (&{escape_for_line(event.anchor, 40)}) are not allowed ({self._at(event)})"
+            )
+
+    def _open(self, event: Any) -> None:
+        """Start a mapping or a list."""
+        stack = self._stack
+        is_map = isinstance(event, MappingStartEvent)
+        tag = event.tag
+        if tag is not None and tag not in (_MAP_TAGS if is_map else _SEQ_TAGS):
+            raise self._fail(f"tag {quote(_short_tag(tag))} is not allowed ({self._at(event)})")
+        if stack and stack[-1].is_map and stack[-1].key is _UNSET:
+            kind = "a mapping" if is_map else "a list"
+            raise self._fail(f"mapping keys must be strings, got {kind} ({self._at(event)})")
+        if len(stack) >= self.max_depth:
+            raise self._fail(f"nested deeper than {self.max_depth} levels ({self._at(event)})")
+        stack.append(_Frame(is_map))
+
+    def _attach(self, done: object, event: Any) -> None:
+        """Put a finished value into the collection being built: a list item, a key or a value."""
+        top = self._stack[-1]
+        if not top.is_map:
+            top.container.append(done)
+        elif top.key is _UNSET:
+            if not isinstance(done, str):
+                raise self._fail(
+                    f"mapping keys must be strings, got {short_repr(done)} ({self._at(event)}; quote it)"
+                )
+            line = event.start_mark.line + 1 if event.start_mark is not None else 0
+            if done in top.lines:
+                raise self._fail(
+                    f"duplicate key (first at line {top.lines[done]}, again at line {line})",
+                    self._path_with(done),
+                )
+            top.lines[done] = line
+            top.key = done
+        else:
+            top.container[top.key] = done
+            top.key = _UNSET
 
     def _path_with(self, key: str) -> str:
         base = self._path()
@@ -552,13 +265,13 @@ class _StrictBuilder:
         if tag is None:
             if event.implicit[0] and event.style in (None, ""):
                 try:
-                    return _resolve_plain(value, self.allow_nonfinite)
-                except _ScalarError as exc:
+                    return resolve_plain(value, self.allow_nonfinite)
+                except ScalarError as exc:
                     raise self._fail(f"{exc} ({self._at(event)})") from None
             return value
         if tag in _SCALAR_TAGS:
             return value
-        raise self._fail(f"tag {_quote(_short_tag(tag))} is not allowed ({self._at(event)})")
+        raise self._fail(f"tag {quote(_short_tag(tag))} is not allowed ({self._at(event)})")
 
 
 class StrictSafeLoader(_StrictBuilder, yaml.SafeLoader):
@@ -637,3 +350,41 @@ def parse_text(
         return loader.get_single_data()
     finally:
         loader.dispose()
+
+
+def read_document(
+    path: PathArg,
+    max_bytes: int = MAX_BYTES,
+    *,
+    max_depth: int = MAX_DEPTH,
+    max_nodes: int = MAX_NODES,
+    allow_nonfinite: bool = False,
+    fast: bool = True,
+) -> object:
+    """Read one YAML document from a regular file under all the rules of this module.
+
+    Parameters
+    ----------
+    path : str, bytes or path-like
+        The file; its name (decoded with ``os.fsdecode``) labels every error.
+    max_bytes : int
+        Size limit in bytes (default 1 MiB).
+    max_depth, max_nodes, allow_nonfinite, fast
+        See :func:`parse_text`.
+
+    Returns
+    -------
+    object
+        ``None`` for an empty document, else a plain ``dict``/``list``/``str``/``int``/``float``/
+        ``bool`` tree.
+
+    Raises
+    ------
+    InputFileError
+        For every problem with the file, its encoding or its YAML (never another exception).
+    """
+    label = file_label(path)
+    text = decode_utf8(read_bytes(path, max_bytes), label)
+    return parse_text(
+        text, label, max_depth=max_depth, max_nodes=max_nodes, allow_nonfinite=allow_nonfinite, fast=fast
+    )

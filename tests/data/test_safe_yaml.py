@@ -22,7 +22,7 @@ import yaml
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from overcon_cli.data import safe_yaml
+from overcon_cli.data import files
 from overcon_cli.data.safe_yaml import (
     StrictCSafeLoader,
     StrictSafeLoader,
@@ -302,7 +302,7 @@ def test_size_limit(tmp_path: Path) -> None:
 def test_reads_at_most_limit_plus_one() -> None:
     fd = os.open("/dev/zero", os.O_RDONLY)
     try:
-        assert len(safe_yaml._read_at_most(fd, 1001)) == 1001
+        assert len(files.read_at_most(fd, 1001)) == 1001
     finally:
         os.close(fd)
     if os.path.exists("/proc/self/status"):  # a regular file whose st_size (0) lies
