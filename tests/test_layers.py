@@ -55,3 +55,47 @@ def test_model_reads_no_files():
     for path in (PKG / "model").rglob("*.py"):
         mods = {m.split(".")[0] for m in _imports(path)}
         assert not mods & {"yaml", "click", "rich", "json", "pathlib"}, path.name
+
+
+# inside kinematics/rrrs/, bottom to top: a module imports only modules before it
+RRRS_ORDER = [
+    "params",
+    "algebra",
+    "arcs",
+    "chain",
+    "result",
+    "branches",
+    "assemblies",
+    "verdict",
+    "closure",
+    "families",
+    "walk",
+]
+RRRS = PKG / "kinematics" / "rrrs"
+
+
+def test_rrrs_modules_are_all_in_the_order():
+    assert sorted(p.stem for p in RRRS.glob("*.py") if p.stem != "__init__") == sorted(RRRS_ORDER)
+
+
+@pytest.mark.parametrize("name", RRRS_ORDER)
+def test_rrrs_imports_only_modules_below(name):
+    prefix = "overcon_cli.kinematics.rrrs."
+    for mod in _imports(RRRS / f"{name}.py"):
+        if mod.startswith(prefix):
+            other = mod[len(prefix) :].split(".")[0]
+            assert RRRS_ORDER.index(other) < RRRS_ORDER.index(name), f"rrrs/{name} imports {other}"
+        if mod == "overcon_cli.kinematics.rrrs":
+            raise AssertionError(f"rrrs/{name} imports the package itself")
+
+
+def test_numeric_builds_only_on_se3():
+    mods = {m for m in _imports(PKG / "kinematics" / "numeric.py") if m.startswith("overcon_cli.")}
+    assert mods <= {"overcon_cli.kinematics.se3"}, mods
+
+
+@pytest.mark.parametrize("name", ["params", "safe_yaml", "files", "yaml_scalars"])
+def test_the_readers_of_users_files_depend_only_on_the_model(name):
+    for mod in _imports(PKG / "data" / f"{name}.py"):
+        layer = _layer(mod)
+        assert layer in (None, "model", "data"), f"data/{name} imports {mod}"

@@ -13,6 +13,7 @@ from overcon_cli.cli.state import state
 
 if TYPE_CHECKING:
     from overcon_cli.design.rrrs_check import CheckResult
+    from overcon_cli.output.batch import BatchWriter
 
 STDIN = "-"
 PLOT_LIMIT = 50  #: files drawn by ``check-rrrs --plot`` (one figure row each)
@@ -83,94 +84,102 @@ def check_rrrs(
     or an output could not be written; 3 internal error; 130 interrupted (Ctrl-C); 141 output
     cut short (broken pipe).
     """
-    from overcon_cli.design.rrrs_check import (
-        CheckResult,
-        check_input,
-        display_path,
-        expand_inputs,
-        problem_result,
-    )
+    from overcon_cli.design.rrrs_batch import CheckSettings, check_batch
     from overcon_cli.output import views
     from overcon_cli.output.render import progress
 
     st = state()
     if files.count(STDIN) > 1:
         raise click.UsageError("'-' (stdin) can be given once")
-    cat = st.catalog()
+    settings = CheckSettings.of(st.catalog(), samples, tol)
     if plot_out:
         from overcon_cli.output.export import require_matplotlib
 
         require_matplotlib()
-    trace = views.TraceFile(table_out) if table_out else None
-    plots: list[tuple[str, object]] = []
-    plotted = 0
-    writer = views.check_writer(st.fmt, sys.stdout, samples, tol, st.run_info())
-    status = {"failed": False, "bad": False, "internal": False}
+    sink = _Sink(views.check_writer(st.fmt, sys.stdout, samples, tol, st.run_info()), table_out, plot_out)
     try:
         with progress(None, "checking") as bar:
-            for source, problem in expand_inputs(files, recursive):
-                if problem is not None:
-                    r = problem_result(source, problem)
-                elif source != STDIN:
-                    r = check_input(cat, source, samples, tol)
-                else:
-                    data = _read_stdin()
-                    r = (
-                        check_input(cat, source, samples, tol, data)
-                        if data is not None
-                        else CheckResult(STDIN, error="<stdin>: cannot read standard input")
-                    )
-                if r.error:
-                    status["internal" if r.internal else "bad"] = True
-                    st.info(f"error: {r.error}", always=True)
-                    if st.debug and r.trace:
-                        click.echo(r.trace.rstrip("\n"), err=True)
-                elif not r.mobile:
-                    status["failed"] = True
-                try:
-                    views.add_check(writer, r)
-                except (OSError, KeyboardInterrupt):
-                    raise
-                except Exception as exc:  # a bug in rendering one record: keep the batch
-                    r = _unwritable(r, exc)
-                    status["internal"] = True
-                    st.info(f"error: {r.error}", always=True)
-                    views.add_check(writer, r)
-                if (
-                    trace is not None
-                    and r.closure is not None
-                    and not trace.write(display_path(r.file), r.closure)
-                ):
-                    st.info(f"error: {trace.error}", always=True)
-                    status["bad"] = True
-                if plot_out and r.closure is not None:
-                    plotted += 1
-                    if plotted <= PLOT_LIMIT:  # one figure row per file: keep it (and memory) bounded
-                        plots.append((display_path(r.file), views.small_trace(r.closure)))
+            for r in check_batch(files, settings, recursive=recursive, read_stdin=_read_stdin):
+                sink.add(r)
                 bar.advance()
     finally:
-        writer.close()
-        if trace is not None:
-            trace.close()
-    if plot_out:
+        sink.close()
+    sink.plot()
+    click.get_current_context().exit(sink.tally.code())
+
+
+class _Sink:
+    """Where the results of ``check-rrrs`` go: the report, the --table trace, the --plot figure."""
+
+    def __init__(self, writer: BatchWriter, table_out: str | None, plot_out: str | None) -> None:
+        from overcon_cli.design.rrrs_batch import Tally
+        from overcon_cli.output import views
+
+        self.writer, self.plot_out = writer, plot_out
+        self.trace = views.TraceFile(table_out) if table_out else None
+        self.plots: list[tuple[str, object]] = []
+        self.plotted = 0
+        self.tally = Tally()
+
+    def _error(self, text: str, internal: bool = False) -> None:
+        state().info(f"error: {text}", always=True)
+        if internal:
+            self.tally.internal = True
+        else:
+            self.tally.bad = True
+
+    def add(self, r: CheckResult) -> None:
+        """Write one result everywhere it goes; count it."""
+        from overcon_cli.design.rrrs_check import display_path
+        from overcon_cli.output import views
+
+        st = state()
+        self.tally.add(r)
+        if r.error:
+            st.info(f"error: {r.error}", always=True)
+            if st.debug and r.trace:
+                click.echo(r.trace.rstrip("\n"), err=True)
+        try:
+            views.add_check(self.writer, r)
+        except (OSError, KeyboardInterrupt):
+            raise
+        except Exception as exc:  # a bug in rendering one record: keep the batch
+            r = _unwritable(r, exc)
+            self._error(r.error or "", internal=True)
+            views.add_check(self.writer, r)
+        if (
+            self.trace is not None
+            and r.closure is not None
+            and not self.trace.write(display_path(r.file), r.closure)
+        ):
+            self._error(self.trace.error)
+        if self.plot_out and r.closure is not None:
+            self.plotted += 1
+            if self.plotted <= PLOT_LIMIT:  # one figure row per file: keep it (and memory) bounded
+                self.plots.append((display_path(r.file), views.small_trace(r.closure)))
+
+    def close(self) -> None:
+        """Close the report and the trace."""
+        self.writer.close()
+        if self.trace is not None:
+            self.trace.close()
+
+    def plot(self) -> None:
+        """Draw the --plot figure of the files checked (at most PLOT_LIMIT)."""
+        if not self.plot_out:
+            return
         from overcon_cli.model.errors import OverconError
         from overcon_cli.output.plots import plot_rrrs
 
-        if plotted > PLOT_LIMIT:
-            st.info(f"{plot_out}: the plot shows the first {PLOT_LIMIT} of the {plotted} files checked")
+        if self.plotted > PLOT_LIMIT:
+            state().info(
+                f"{self.plot_out}: the plot shows the first {PLOT_LIMIT} of the {self.plotted} files checked"
+            )
         try:
-            plot_rrrs(plots, plot_out, title="RRRS loop closure")
+            plot_rrrs(self.plots, self.plot_out, title="RRRS loop closure")
         except (OverconError, OSError, ValueError) as exc:
             why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
-            st.info(f"error: {plot_out}: cannot write the plot: {why}", always=True)
-            status["bad"] = True
-    ctx = click.get_current_context()
-    if status["internal"]:
-        ctx.exit(3)
-    if status["bad"]:
-        ctx.exit(2)
-    if status["failed"]:
-        ctx.exit(1)
+            self._error(f"{self.plot_out}: cannot write the plot: {why}")
 
 
 def _read_stdin() -> bytes | None:
@@ -266,12 +275,18 @@ def synth_rrrs(
     The conditions are the catalog's, re-derived from Eq. (25); the linkage is solved and refused
     (exit 2) unless its verdict is mobile.
     """
-    from overcon_cli.design.rrrs_check import synthesize
+    from overcon_cli.design.rrrs_families import synthesize
+    from overcon_cli.kinematics.rrrs.families import SynthesisError
     from overcon_cli.model.errors import OutputError
     from overcon_cli.output.formats import dumps_json, params_yaml
 
     st = state()
-    p = synthesize(st.catalog(), family, {k: v for k, (v, _) in settings.items()}, name)
+    try:
+        p = synthesize(st.catalog(), family, {k: v for k, (v, _) in settings.items()}, name, unit="deg")
+    except SynthesisError as exc:
+        if exc.key is None:
+            raise
+        raise SynthesisError(f"--set {exc}", key=exc.key) from None
     typed = {k: t for k, (_, t) in settings.items()}
     text = dumps_json(p.to_mapping("deg")) + "\n" if st.fmt == "json" else params_yaml(p, typed)
     if output:

@@ -27,8 +27,17 @@ from typing import Any
 
 from overcon_cli.data.fields import Fields
 from overcon_cli.data.safe_yaml import parse_text, read_document
-from overcon_cli.kinematics.rrrs import ANGLE_KEYS, LENGTH_KEYS, NONNEG_KEYS, POINT_KEYS, REQUIRED, RRRSParams
 from overcon_cli.model.errors import InputError, short_repr
+from overcon_cli.model.rrrs import (
+    ANGLE_KEYS,
+    ANGLE_UNITS,
+    LENGTH_KEYS,
+    NONNEG_KEYS,
+    NUMERIC_KEYS,
+    POINT_KEYS,
+    AngleUnit,
+    RRRSParams,
+)
 
 __all__ = [
     "MAX_ANGLE_DEG",
@@ -51,54 +60,98 @@ MAX_OFFSET_RATIO = 1e6
 
 
 def params_from_mapping(data: Any, file: str = "<params>") -> RRRSParams:
-    """Validate a mapping of parameters; raise :class:`InputError` naming file, key and reason."""
+    """Validate a mapping of parameters; raise :class:`InputError` naming file, key and reason.
+
+    Parameters
+    ----------
+    data : object
+        The parsed document: a mapping of the keys of the module docstring.
+    file : str
+        Names the source in errors.
+
+    Returns
+    -------
+    RRRSParams
+        The linkage, twists in radians.
+
+    Raises
+    ------
+    InputError
+        For a missing, unknown or invalid key, or a linkage beyond the limits.
+    """
+    mapping = _mapping(data, file)
+    f = Fields(mapping, lambda key, why: InputError(file, key, why))
+    unit = _unit(mapping, file)
+    values = {key: f.number(key) for key in NUMERIC_KEYS}
+    _check_lengths(values, file)
+    _check_angles(values, unit, file)
+    p = RRRSParams(**values, name=_name(mapping, file), unit=unit)
+    _check_scale(p, file)
+    return p
+
+
+def _mapping(data: Any, file: str) -> Mapping[str, Any]:
     if data is None:
         raise InputError(file, None, "file is empty")
     if not isinstance(data, Mapping):
         raise InputError(file, None, f"expected a mapping of parameters, got {short_repr(data)}")
-    known = REQUIRED + OPTIONAL
+    known = NUMERIC_KEYS + OPTIONAL
     for key in data:
         if not isinstance(key, str) or key not in known:
             near = difflib.get_close_matches(str(key)[:40], known, n=1) if isinstance(key, str) else []
             hint = f" (did you mean '{near[0]}'?)" if near else ""
             raise InputError(file, str(key), f"unknown key{hint}")
-    f = Fields(data, lambda key, why: InputError(file, key, why))
+    return data
+
+
+def _unit(data: Mapping[str, Any], file: str) -> AngleUnit:
     unit = data.get("angles", "deg")
-    if unit not in ("deg", "rad"):
-        raise InputError(file, "angles", f"unknown unit {short_repr(unit)} (use 'deg' or 'rad')")
-    values = {key: f.number(key) for key in REQUIRED}
+    for u in ANGLE_UNITS:
+        if unit == u and isinstance(unit, str):
+            return u
+    raise InputError(file, "angles", f"unknown unit {short_repr(unit)} (use 'deg' or 'rad')")
+
+
+def _check_lengths(values: Mapping[str, float], file: str) -> None:
     for key in LENGTH_KEYS + POINT_KEYS:
         if abs(values[key]) > MAX_LENGTH:
             raise InputError(file, key, f"must be at most {MAX_LENGTH:g} in magnitude, got {values[key]:g}")
     for key in NONNEG_KEYS:
         if values[key] < 0:
             raise InputError(file, key, f"link length must be >= 0, got {values[key]:g}")
+
+
+def _check_angles(values: Mapping[str, float], unit: AngleUnit, file: str) -> None:
     limit = MAX_ANGLE_DEG if unit == "deg" else math.radians(MAX_ANGLE_DEG)
     for key in ANGLE_KEYS:
         if abs(values[key]) > limit:
             raise InputError(file, key, f"angle must be at most {limit:g} {unit} in magnitude")
-        if unit == "deg":
-            values[key] = math.radians(values[key])
+
+
+def _name(data: Mapping[str, Any], file: str) -> str:
     name = data.get("name")
     if name is None:
-        name = ""
+        return ""
     if isinstance(name, bool) or not isinstance(name, (str, int, float)):
         raise InputError(file, "name", f"must be a string, got {short_repr(name)}")
     name = str(name)
     if len(name) > MAX_NAME:
         raise InputError(file, "name", f"longer than {MAX_NAME} characters")
-    p = RRRSParams(**values, name=name)
+    return name
+
+
+def _check_scale(p: RRRSParams, file: str) -> None:
     if p.scale < MIN_SCALE:
         raise InputError(file, None, f"the link scale {p.scale:g} is below {MIN_SCALE:g} (every length ~0)")
     for key in ("a13", "zc"):
-        if abs(values[key]) > MAX_OFFSET_RATIO * p.scale:
+        value = getattr(p, key)
+        if abs(value) > MAX_OFFSET_RATIO * p.scale:
             raise InputError(
                 file,
                 key,
-                f"{values[key]:g} is more than {MAX_OFFSET_RATIO:g} times the link scale {p.scale:g} "
+                f"{value:g} is more than {MAX_OFFSET_RATIO:g} times the link scale {p.scale:g} "
                 "(shift a13 and zc together by the same amount)",
             )
-    return p
 
 
 def load_params(path: str | Path) -> RRRSParams:

@@ -147,7 +147,7 @@ def test_synth_writes_values_as_typed(runner):
     ("args", "words"),
     [
         (["new-asymmetric", "--set", "alpha24=0"], "singular"),
-        (["new-asymmetric", "--set", "a46=2"], "not settable"),
+        (["new-asymmetric", "--set", "a46=2"], "--set a46: not a key of family new-asymmetric"),
         (["new-symmetric", "--set", "alpha46=40"], "idle placement"),
         (["new-asymmetric", "--set", "a24=inf"], "finite"),
         (["new-asymmetric", "--set", "a24"], "KEY=NUMBER"),

@@ -1,8 +1,8 @@
-"""Family membership (design/rrrs_check.py): genuine-motion families only, idle parts excluded."""
+"""Family membership (design/rrrs_families.py): genuine-motion families only, idle parts excluded."""
 
 import math
 
-from overcon_cli.design import rrrs_check
+from overcon_cli.design import rrrs_families
 from overcon_cli.kinematics.rrrs import RRRSParams, closure
 
 D = math.radians
@@ -24,8 +24,8 @@ def test_membership_excludes_the_idle_sub_families(cat):
     meets new-asymmetric's derived conditions and its idle_if set; it is idle and in no family."""
     idle = _eq26(1.0, 0.8, 40, 40)
     fam = cat.family("new-asymmetric")
-    assert rrrs_check.holds(fam.derived, idle)  # on the family's variety ...
-    assert any(rrrs_check.holds(s, idle) for s in fam.idle_if)  # ... in its idle part
+    assert rrrs_families.holds(fam.derived, idle)  # on the family's variety ...
+    assert any(rrrs_families.holds(s, idle) for s in fam.idle_if)  # ... in its idle part
     assert closure.solve(idle, samples=360).verdict == "idle"
-    assert rrrs_check.member_of(cat, idle) == ()
-    assert "new-asymmetric" in rrrs_check.member_of(cat, _eq26(1.0, 0.8, 40, 65))
+    assert rrrs_families.member_of(cat, idle) == ()
+    assert "new-asymmetric" in rrrs_families.member_of(cat, _eq26(1.0, 0.8, 40, 65))

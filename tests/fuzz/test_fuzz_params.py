@@ -18,7 +18,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from overcon_cli.cli import cli
-from overcon_cli.kinematics.rrrs import REQUIRED
+from overcon_cli.kinematics.rrrs import NUMERIC_KEYS
 from tests.fuzz.support import FUZZ, SAMPLES, Outcome, check_batch, good_documents, write_batch, yaml_quote
 
 HOSTILE_SCALARS = [
@@ -74,7 +74,7 @@ HOSTILE_SCALARS = [
     "'unterminated",
     "__import__('os').system('touch PWNED')",
 ]
-KEYS = [*REQUIRED, "name", "angles", "a99", "[/b]", "a1\u200b3", "\u043013", "a13\u00a0", "\x1b[31m"]
+KEYS = [*NUMERIC_KEYS, "name", "angles", "a99", "[/b]", "a1\u200b3", "\u043013", "a13\u00a0", "\x1b[31m"]
 NAME_CHARS = st.characters(blacklist_categories=("Cs",), blacklist_characters="\x00")
 FILE_CHARS = st.characters(blacklist_categories=("Cs",), blacklist_characters="/\x00")
 

@@ -13,8 +13,8 @@ from hypothesis import strategies as st
 
 from overcon_cli.data.catalog import load_catalog
 from overcon_cli.data.params import params_from_mapping
-from overcon_cli.design import rrrs_check
-from overcon_cli.kinematics.rrrs import algebra, chain, closure, params
+from overcon_cli.design import rrrs_families as rrrs_check
+from overcon_cli.kinematics.rrrs import algebra, branches, chain, closure, params
 from overcon_cli.kinematics.rrrs.families import SynthesisError
 from tests.support.paper_eq10 import eq10
 
@@ -460,7 +460,7 @@ def test_idle_cases_are_idle() -> None:
 
 def test_mutant_without_every_hinge_rule_is_caught(monkeypatch: pytest.MonkeyPatch) -> None:
     """Dropping the rule (no hinge is ever locked) turns the idle cases mobile: the check fails."""
-    monkeypatch.setattr(closure, "_locked", lambda *args: ())
+    monkeypatch.setattr(branches, "locked_hinges", lambda *args: ())
     with pytest.raises(AssertionError):
         _check_idle_cases()
 
@@ -570,7 +570,7 @@ def test_synth_default_mobile_and_keys_documented(fid: str) -> None:
         ("new-asymmetric", {"alpha46": 40.0}, "idle"),
         ("waldron-spherical-bennett", {"alpha46": 220.0}, "idle"),
         ("new-symmetric", {"alpha46": 40.0}, "idle"),
-        ("new-symmetric", {"h": 0.2}, "not settable"),
+        ("new-symmetric", {"h": 0.2}, "h: not a key of family new-symmetric"),
         ("harrisberger-sphero-orthogonal", {"a57": 0.0}, "idle"),
         ("bennett-plano-spherical", {"alpha24": 30.0}, "0 or 180"),
         ("bennett-plano-spherical", {"R": 10.0}, "cannot move"),

@@ -9,32 +9,32 @@ import pytest
 
 from overcon_cli.data.catalog import load_catalog
 from overcon_cli.design import rrrs_check
-from overcon_cli.kinematics.rrrs import U, closure
-from overcon_cli.kinematics.rrrs.algebra import Bounded
+from overcon_cli.kinematics.numeric import Bounded
+from overcon_cli.kinematics.rrrs import U, branches, closure
 
 CAT = load_catalog()
 FAMILY_IDS = tuple(f.id for f in CAT.rrrs_families)
 
 
 def test_fallback_motion_needs_two_consecutive_closed_samples():
-    """Kills 3a (isolated samples count) and 3b (three needed): closure._runs, the motion taken
+    """Kills 3a (isolated samples count) and 3b (three needed): branches._runs, the motion taken
     from certified samples when the algebraic closure set does not certify everywhere."""
     n = 16
     theta = closure.sample_grid(n)
     step = 2 * math.pi / n
     mask = np.zeros(n, dtype=bool)
     mask[[2, 5, 6, 9, 10, 11]] = True  # an isolated sample, a pair, a triple
-    arcs = closure._runs(mask, theta)
+    arcs = branches._runs(mask, theta)
     flat = [x for a in arcs for x in (a.start, a.length)]
     assert flat == pytest.approx([theta[5], step, theta[9], 2 * step])
     wrap = np.zeros(n, dtype=bool)
     wrap[[n - 1, 0]] = True  # a pair across +-180 deg
-    assert [x for a in closure._runs(wrap, theta) for x in (a.start, a.length)] == pytest.approx(
+    assert [x for a in branches._runs(wrap, theta) for x in (a.start, a.length)] == pytest.approx(
         [theta[-1], step]
     )
     lone = np.zeros(n, dtype=bool)
     lone[7] = True
-    assert closure._runs(lone, theta) == []
+    assert branches._runs(lone, theta) == []
 
 
 @pytest.mark.parametrize("fid", FAMILY_IDS)

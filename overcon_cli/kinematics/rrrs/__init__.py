@@ -1,27 +1,29 @@
 """The RRRS linkage of Section 3: its parameters, the closed-form closure and its verdict.
 
-``params`` (dimensions), ``algebra`` (the overconstraint polynomial with rounding bounds),
-``chain`` (forward kinematics of Eq. 10 and the closed-form inverse), ``closure`` (``solve``:
-mobile, idle, rigid or unassemblable) and ``families`` (synthesis of the Table 2 families).
+Modules, bottom to top: ``params`` (constants; the dimensions come from
+:mod:`overcon_cli.model.rrrs`), ``algebra`` (the overconstraint polynomials of Eqs. 21-25 with
+rounding bounds), ``arcs`` (the closure set of alpha13), ``chain`` (forward kinematics of Eq. 10
+and the closed-form inverse), ``result`` (:class:`Branch`, :class:`Closure`), ``branches``
+(tracing and certifying each branch), ``assemblies`` (isolated closures), ``verdict`` (mobile,
+idle, rigid or unassemblable), ``closure`` (:func:`solve`, composing them), ``families``
+(synthesis of the Table 2 families) and ``walk`` (one curve along the motion).
 """
 
-from overcon_cli.kinematics.rrrs.algebra import Bounded, coefficients
-from overcon_cli.kinematics.rrrs.closure import Branch, Closure, solve
+from overcon_cli.kinematics.rrrs.algebra import Case, coefficients
+from overcon_cli.kinematics.rrrs.closure import solve
 from overcon_cli.kinematics.rrrs.params import (
     ANGLE_KEYS,
     DEFAULT_TOL,
     IDENTITY_FACTOR,
     LENGTH_KEYS,
+    NONNEG_KEYS,
     NUMERIC_KEYS,
     POINT_KEYS,
     SYMBOLS,
-    VERDICTS,
     RRRSParams,
     U,
 )
-
-NONNEG_KEYS = ("a24", "a46", "a68")
-REQUIRED = NUMERIC_KEYS
+from overcon_cli.kinematics.rrrs.result import VERDICTS, Branch, Closure, Verdict
 
 __all__ = [
     "ANGLE_KEYS",
@@ -31,14 +33,14 @@ __all__ = [
     "NONNEG_KEYS",
     "NUMERIC_KEYS",
     "POINT_KEYS",
-    "REQUIRED",
     "SYMBOLS",
     "VERDICTS",
-    "Bounded",
     "Branch",
+    "Case",
     "Closure",
     "RRRSParams",
     "U",
+    "Verdict",
     "coefficients",
     "solve",
 ]

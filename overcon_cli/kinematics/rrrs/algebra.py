@@ -1,137 +1,36 @@
 """The overconstraint of the RRRS closure as trigonometric polynomials with rounding bounds.
 
-Eqs. (21)-(25) with a first-order error bound carried through every operation, so that "this
-coefficient is zero" is decided against the rounding of the data and the arithmetic
-(:class:`Bounded`), and the closure set of alpha13 (arcs and isolated roots) is exact.
+Eqs. (21)-(25) with a first-order error bound carried through every operation
+(:class:`~overcon_cli.kinematics.numeric.Bounded`), so that "this coefficient is zero" is
+decided against the rounding of the data and the arithmetic; :func:`structure` says which closed
+form applies and which polynomials decide closure.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Literal
 
 import numpy as np
 
-from overcon_cli.kinematics.rrrs.params import (
-    CERT_POINTS,
-    IDENTITY_FACTOR,
-    TWO_PI,
-    BoolArray,
-    FloatArray,
-    RRRSParams,
-    U,
-)
-from overcon_cli.kinematics.se3 import wrap_angle, wrap_pi
+from overcon_cli.kinematics.numeric import Bounded, TrigPoly, datum, sin_cos
+from overcon_cli.kinematics.rrrs.params import FloatArray, RRRSParams, U
 
-if TYPE_CHECKING:
-    from numpy.typing import NDArray
+#: the closed form that applies (see :class:`Structure`)
+Case = Literal["generic", "a46=0", "S46=0", "a68=0", "coaxial-23"]
 
 __all__ = [
-    "Arc",
-    "Bounded",
-    "ClosureSet",
-    "Num",
+    "Case",
     "Structure",
     "Terms",
-    "TrigPoly",
     "coefficients",
     "overconstraint",
+    "p_poly",
+    "q_poly",
     "structure",
 ]
 
-# ------------------------------------------------------------------------------ error-bounded scalars
-
-
-@dataclass(frozen=True)
-class Bounded:
-    """A float ``v`` with a first-order absolute error bound ``e`` (running error analysis).
-
-    Parameters
-    ----------
-    v : float
-        The computed value.
-    e : float
-        Bound on its absolute error; ``+``, ``-``, ``*`` and ``**`` (by an int) carry it along.
-
-    Examples
-    --------
-    >>> b = Bounded(1.0, 0.0) * 3 + 2
-    >>> b.v, b.e > 0.0
-    (5.0, True)
-    """
-
-    v: float
-    e: float
-
-    def __add__(self, o: Num) -> Bounded:
-        b = _bd(o)
-        s = self.v + b.v
-        return Bounded(s, self.e + b.e + U * abs(s))
-
-    __radd__ = __add__
-
-    def __sub__(self, o: Num) -> Bounded:
-        return self + (-_bd(o))
-
-    def __rsub__(self, o: Num) -> Bounded:
-        return _bd(o) + (-self)
-
-    def __neg__(self) -> Bounded:
-        return Bounded(-self.v, self.e)
-
-    def __mul__(self, o: Num) -> Bounded:
-        b = _bd(o)
-        m = self.v * b.v
-        return Bounded(m, abs(self.v) * b.e + abs(b.v) * self.e + self.e * b.e + U * abs(m))
-
-    __rmul__ = __mul__
-
-    def __pow__(self, k: int) -> Bounded:
-        if not isinstance(k, int) or k < 0:
-            return NotImplemented
-        out = Bounded(1.0, 0.0)
-        for _ in range(k):
-            out = out * self
-        return out
-
-    def zero(self, factor: float = IDENTITY_FACTOR) -> bool:
-        """True when the value cannot be told from 0 within ``factor`` times its error bound.
-
-        Parameters
-        ----------
-        factor : float
-            Multiple of the error bound that still counts as zero.
-
-        Returns
-        -------
-        bool
-            ``|v| <= factor * e``.
-
-        Examples
-        --------
-        >>> Bounded(1e-17, 1e-18).zero(), Bounded(1.0, 0.0).zero()
-        (True, False)
-        """
-        return abs(self.v) <= factor * self.e
-
-
-Num = Bounded | float | int
-
-
-def _bd(x: Num) -> Bounded:
-    return x if isinstance(x, Bounded) else Bounded(float(x), 0.0)
-
-
-def _datum(x: float) -> Bounded:
-    """An input value, uncertain by half an ulp."""
-    return Bounded(x, U * abs(x))
-
-
-def _sin_cos(a: float) -> tuple[Bounded, Bounded]:
-    s, c = math.sin(a), math.cos(a)
-    da = U * abs(a)
-    return Bounded(s, abs(c) * da + U * abs(s)), Bounded(c, abs(s) * da + U * abs(c))
+# ------------------------------------------------------------------------------ terms of Eqs. (21)-(25)
 
 
 @dataclass(frozen=True)
@@ -183,201 +82,25 @@ class Terms:
         >>> Terms.of(RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)).h.v
         0.5
         """
-        a24, a35, a46, a57, a68 = (_datum(v) for v in (p.a24, p.a35, p.a46, p.a57, p.a68))
+        a24, a35, a46, a57, a68 = (datum(v) for v in (p.a24, p.a35, p.a46, p.a57, p.a68))
         h = Bounded(p.h, U * (abs(p.zc) + abs(p.a13) + abs(p.h)))
         R = Bounded(p.R, 2.0 * U * p.R)
-        S24, C24 = _sin_cos(p.alpha24)
-        S46, C46 = _sin_cos(p.alpha46)
+        S24, C24 = sin_cos(p.alpha24)
+        S46, C46 = sin_cos(p.alpha46)
         r3 = R * R + h * h + a24 * a24 + a35 * a35 - a46 * a46 - a57 * a57 - a68 * a68 - 2 * a35 * h * C24
         r4 = C24 * h - a57 * C46 - a35
         return cls(a24, a35, a46, a57, a68, h, R, S24, C24, S46, C46, r3, r4)
 
 
-# ------------------------------------------------------------------------------ trig polynomials
+# ------------------------------------------------------------------------------ polynomials
 
 
-@dataclass(frozen=True)
-class TrigPoly:
-    """``c0 + c1 cos psi + s1 sin psi + c2 cos 2psi + s2 sin 2psi`` with error bounds.
-
-    Parameters
-    ----------
-    c0, c1, s1, c2, s2 : Bounded
-        The coefficients (``c2``, ``s2`` zero by default: degree 1).
-
-    Examples
-    --------
-    >>> f = TrigPoly(Bounded(0.0, 0.0), Bounded(1.0, 0.0), Bounded(0.0, 0.0))   # cos psi
-    >>> float(f(0.0)), f.roots().round(6).tolist()
-    (1.0, [-1.570796, 1.570796])
-    """
-
-    c0: Bounded
-    c1: Bounded
-    s1: Bounded
-    c2: Bounded = Bounded(0.0, 0.0)
-    s2: Bounded = Bounded(0.0, 0.0)
-
-    @property
-    def coefs(self) -> tuple[Bounded, ...]:
-        """The five coefficients in the order c0, c1, s1, c2, s2."""
-        return (self.c0, self.c1, self.s1, self.c2, self.s2)
-
-    def identically_zero(self, factor: float = IDENTITY_FACTOR) -> bool:
-        """True when every coefficient vanishes within ``factor`` times its error bound.
-
-        Parameters
-        ----------
-        factor : float
-            Multiple of the error bound that still counts as zero.
-
-        Returns
-        -------
-        bool
-            Whether the polynomial is zero for every psi, within the rounding.
-        """
-        return all(c.zero(factor) for c in self.coefs)
-
-    def __call__(self, psi: FloatArray | float) -> FloatArray:
-        """Value of the polynomial (central values of the coefficients).
-
-        Parameters
-        ----------
-        psi : ndarray or float
-            Angles, radians.
-
-        Returns
-        -------
-        ndarray
-            The values, same shape as ``psi``.
-        """
-        x = np.asarray(psi, dtype=float)
-        return np.asarray(
-            self.c0.v
-            + self.c1.v * np.cos(x)
-            + self.s1.v * np.sin(x)
-            + self.c2.v * np.cos(2 * x)
-            + self.s2.v * np.sin(2 * x)
-        )
-
-    def derivative(self, psi: FloatArray | float) -> FloatArray:
-        """d/dpsi of the polynomial.
-
-        Parameters
-        ----------
-        psi : ndarray or float
-            Angles, radians.
-
-        Returns
-        -------
-        ndarray
-            The derivative, same shape as ``psi``.
-        """
-        x = np.asarray(psi, dtype=float)
-        return np.asarray(
-            -self.c1.v * np.sin(x)
-            + self.s1.v * np.cos(x)
-            - 2 * self.c2.v * np.sin(2 * x)
-            + 2 * self.s2.v * np.cos(2 * x)
-        )
-
-    def snapped(self, factor: float = IDENTITY_FACTOR) -> TrigPoly:
-        """The polynomial with every coefficient that cannot be told from 0 set to 0.
-
-        Parameters
-        ----------
-        factor : float
-            Multiple of the error bound that still counts as zero.
-
-        Returns
-        -------
-        TrigPoly
-            The snapped polynomial; a zeroed coefficient keeps its error bound.
-
-        Examples
-        --------
-        >>> f = TrigPoly(Bounded(1e-20, 1e-20), Bounded(1.0, 0.0), Bounded(0.0, 0.0))
-        >>> f.snapped().c0
-        Bounded(v=0.0, e=1e-20)
-        """
-        c = [Bounded(0.0, x.e) if x.zero(factor) else x for x in self.coefs]
-        return TrigPoly(c[0], c[1], c[2], c[3], c[4])
-
-    @property
-    def error(self) -> float:
-        """Bound on the rounding of a value: the sum of the coefficient bounds."""
-        return float(sum(c.e for c in self.coefs))
-
-    def roots(self) -> FloatArray:
-        """Candidate real roots psi in (-pi, pi].
-
-        Coefficients below their error bound are set to zero first; besides the roots proper, the
-        extrema where the value is within ``IDENTITY_FACTOR`` times its bound count (a double root
-        of an exact tangency may come out of the rounding as two close roots or none).
-
-        Returns
-        -------
-        ndarray
-            The candidates, sorted (a double root may appear twice).
-        """
-        f = self.snapped()
-        band = IDENTITY_FACTOR * self.error
-        if f.c2.v == 0.0 and f.s2.v == 0.0:
-            cand = _roots_degree1(f.c0.v, f.c1.v, f.s1.v, band)
-        else:
-            cand = _roots_degree2(f)
-        d = TrigPoly(
-            Bounded(0.0, 0.0),
-            Bounded(f.s1.v, 0.0),
-            Bounded(-f.c1.v, 0.0),
-            Bounded(2 * f.s2.v, 0.0),
-            Bounded(-2 * f.c2.v, 0.0),
-        )
-        ext = _roots_degree2(d) if (d.c2.v or d.s2.v) else _roots_degree1(d.c0.v, d.c1.v, d.s1.v, 0.0)
-        ext = ext[np.abs(f(ext)) <= band]
-        return np.sort(wrap_pi(np.concatenate([cand, ext])))
-
-
-def _roots_degree2(f: TrigPoly) -> FloatArray:
-    coeffs = np.array(
-        [
-            (f.c2.v - 1j * f.s2.v) / 2,
-            (f.c1.v - 1j * f.s1.v) / 2,
-            f.c0.v,
-            (f.c1.v + 1j * f.s1.v) / 2,
-            (f.c2.v + 1j * f.s2.v) / 2,
-        ]
-    )
-    z = np.roots(coeffs)
-    z = z[np.abs(np.abs(z) - 1.0) <= 1e-3]
-    psi = np.angle(z)
-    for _ in range(4):  # Newton on the polynomial itself
-        d = f.derivative(psi)
-        ok = np.abs(d) > 1e-300
-        psi = np.where(ok, psi - f(psi) / np.where(ok, d, 1.0), psi)
-    return np.asarray(psi)
-
-
-def _roots_degree1(c0: float, c1: float, s1: float, band: float) -> FloatArray:
-    """Roots of c0 + c1 cos psi + s1 sin psi; a miss by <= band counts as a double root."""
-    rho = math.hypot(c1, s1)
-    if rho == 0.0:
-        return np.zeros(0)
-    g = math.atan2(s1, c1)
-    if abs(c0) > rho + band:
-        return np.zeros(0)
-    if abs(c0) >= rho - band:  # tangency: the extremum
-        return np.array([g + math.pi if c0 > 0 else g])
-    a = math.acos(-c0 / rho)
-    return np.array([g - a, g + a])
-
-
-def _p_poly(t: Terms) -> TrigPoly:
+def p_poly(t: Terms) -> TrigPoly:
     """P(psi) = r3 - 2 a35 S24 R sin psi - 2 a24 R cos psi  (2 a46 a68 C57 = P, Eq. 21)."""
     return TrigPoly(t.r3, -2 * t.a24 * t.R, -2 * t.a35 * t.S24 * t.R)
 
 
-def _q_poly(t: Terms) -> TrigPoly:
+def q_poly(t: Terms) -> TrigPoly:
     """Q(psi) = r4 + S24 R sin psi  (a68 S46 S57 = Q, Eq. 22)."""
     return TrigPoly(t.r4, Bounded(0.0, 0.0), t.S24 * t.R)
 
@@ -473,7 +196,7 @@ class Structure:
 
     Parameters
     ----------
-    case : str
+    case : Case
         The closed form, as above.
     terms : Terms
         The bounded terms of the linkage.
@@ -487,7 +210,7 @@ class Structure:
         Degenerate placements found: ``coaxial-12``, ``R=0``.
     """
 
-    case: str
+    case: Case
     terms: Terms
     conditions: tuple[TrigPoly, ...]
     inequality: tuple[TrigPoly, Bounded] | None
@@ -533,9 +256,10 @@ def structure(p: RRRSParams) -> Structure:
         flags.append("coaxial-12")
     if tiny >= p.R:
         flags.append("R=0")
-    P, Q = _p_poly(t), _q_poly(t)
+    P, Q = p_poly(t), q_poly(t)
     ineq: tuple[TrigPoly, Bounded] | None = None
     conds: tuple[TrigPoly, ...]
+    case: Case
     if zero68:
         case, conds = "a68=0", (P, Q)
     elif zero46 and s46zero:
@@ -547,177 +271,3 @@ def structure(p: RRRSParams) -> Structure:
     else:
         case, conds = "generic", (_f_poly(t),)
     return Structure(case, t, conds, ineq, p.phi if p.R > 0 else 0.0, tuple(flags))
-
-
-# ------------------------------------------------------------------------------ arcs of alpha13
-
-
-@dataclass(frozen=True)
-class Arc:
-    """An interval of alpha13: ``start`` in (-pi, pi], ``length`` in (0, 2 pi] (2 pi: full turn).
-
-    Parameters
-    ----------
-    start : float
-        First angle, radians.
-    length : float
-        Length, radians (0 for an isolated point).
-    """
-
-    start: float
-    length: float
-
-    @property
-    def full(self) -> bool:
-        """True for the whole circle."""
-        return self.length >= TWO_PI
-
-    def contains(self, theta: FloatArray, slack: float = 1e-12) -> BoolArray:
-        """Membership of the angles ``theta``.
-
-        Parameters
-        ----------
-        theta : ndarray
-            Angles, radians.
-        slack : float
-            Tolerance at the end of the interval, radians.
-
-        Returns
-        -------
-        ndarray of bool
-            Same shape as ``theta``.
-
-        Examples
-        --------
-        >>> Arc(0.0, math.pi / 2).contains(np.array([0.1, 2.0])).tolist()
-        [True, False]
-        """
-        if self.full:
-            return np.ones(np.shape(theta), dtype=bool)
-        return np.asarray(np.mod(theta - self.start, TWO_PI) <= self.length + slack)
-
-    def interior(self, n: int = CERT_POINTS) -> FloatArray:
-        """``n`` points strictly inside (midpoints of ``n`` equal cells).
-
-        Parameters
-        ----------
-        n : int
-            Number of points.
-
-        Returns
-        -------
-        ndarray
-            The points, radians, wrapped into (-pi, pi].
-
-        Examples
-        --------
-        >>> Arc(0.0, math.pi / 2).interior(2).round(6).tolist()
-        [0.392699, 1.178097]
-        """
-        return wrap_pi(self.start + self.length * (np.arange(n) + 0.5) / n)
-
-    def degrees(self) -> list[tuple[float, float]]:
-        """As intervals of degrees within [-180, 180], split at 180.
-
-        Returns
-        -------
-        list of (float, float)
-            One interval, or two when the arc crosses 180 degrees.
-
-        Examples
-        --------
-        >>> Arc(0.0, math.pi / 2).degrees()
-        [(0.0, 90.0)]
-        """
-        if self.full:
-            return [(-180.0, 180.0)]
-        lo = math.degrees(self.start)
-        hi = lo + math.degrees(self.length)
-        if hi <= 180.0 + 1e-12:
-            return [(lo, min(hi, 180.0))]
-        return [(lo, 180.0), (-180.0, hi - 360.0)]
-
-
-@dataclass(frozen=True)
-class ClosureSet:
-    """The algebraic closure set of alpha13 and the points where the two branches meet.
-
-    ``folds`` are ends of arcs (the square root of Eq. 21/22 vanishes and the motion turns back on
-    the other branch); ``tangencies`` are interior points where it vanishes to second order and
-    the analytic continuation of a branch passes to the other label.
-
-    Parameters
-    ----------
-    arcs : tuple of Arc
-        The closure set.
-    folds : tuple of float
-        Ends of arcs where the branches meet, radians.
-    tangencies : tuple of float
-        Interior points where the branches touch, radians.
-    """
-
-    arcs: tuple[Arc, ...]
-    folds: tuple[float, ...] = ()
-    tangencies: tuple[float, ...] = ()
-
-    @property
-    def branch_points(self) -> tuple[float, ...]:
-        """Folds and tangencies, radians, sorted."""
-        return tuple(sorted(self.folds + self.tangencies))
-
-
-def _arcs_within(X: TrigPoly, xmax: Bounded, phi: float) -> ClosureSet:
-    """Arcs of alpha13 where ``|X(alpha13 - phi)| <= xmax`` (X of degree 1: x0 + rho cos(psi - g))."""
-    x0, rho = X.c0.v, math.hypot(X.c1.v, X.s1.v)
-    g = math.atan2(X.s1.v, X.c1.v) + phi
-    m = abs(xmax.v)
-    slack = IDENTITY_FACTOR * (X.c0.e + X.c1.e + X.s1.e + xmax.e)
-    if rho <= slack:  # X constant
-        return ClosureSet((Arc(-math.pi, TWO_PI),)) if abs(x0) <= m + slack else ClosureSet(())
-    hi, lo = (m - x0) / rho, (-m - x0) / rho  # closure where lo <= cos(psi - g) <= hi
-    tol = slack / rho
-    if hi < -1.0 - tol or lo > 1.0 + tol:
-        return ClosureSet(())
-    if abs(hi + 1.0) <= tol:  # touches from outside: one point
-        return ClosureSet((Arc(wrap_angle(g + math.pi), 0.0),))
-    if abs(lo - 1.0) <= tol:
-        return ClosureSet((Arc(wrap_angle(g), 0.0),))
-    tang: list[float] = []
-    if hi >= 1.0 - tol:
-        a = 0.0
-        tang += [g] if hi <= 1.0 + tol else []
-    else:
-        a = math.acos(hi)
-    if lo <= -1.0 + tol:
-        b = math.pi
-        tang += [g + math.pi] if lo >= -1.0 - tol else []
-    else:
-        b = math.acos(lo)
-    tangencies = tuple(wrap_angle(x) for x in tang)
-    if a == 0.0 and b == math.pi:
-        return ClosureSet((Arc(-math.pi, TWO_PI),), (), tangencies)
-    arcs: tuple[Arc, ...]
-    folds: tuple[float, ...]
-    if a == 0.0:
-        arcs, folds = (Arc(wrap_angle(g - b), 2 * b),), (g - b, g + b)
-    elif b == math.pi:
-        arcs, folds = (Arc(wrap_angle(g + a), TWO_PI - 2 * a),), (g + a, g - a)
-    else:
-        arcs = (Arc(wrap_angle(g + a), b - a), Arc(wrap_angle(g - b), b - a))
-        folds = (g + a, g + b, g - a, g - b)
-    return ClosureSet(arcs, tuple(sorted(wrap_angle(x) for x in folds)), tangencies)
-
-
-def _labels(cs: ClosureSet, k: int, th: FloatArray) -> NDArray[np.int_]:
-    """Closed-form label (0: +root, 1: -root) of branch ``k`` at ``th``: it swaps at tangencies."""
-    if not cs.tangencies:
-        return np.full(th.shape, k, dtype=int)
-    parity = np.zeros(th.shape, dtype=int)
-    for arc in cs.arcs:
-        inside = arc.contains(th)
-        off = np.mod(th - arc.start, TWO_PI)
-        for t in cs.tangencies:
-            t_off = math.fmod(t - arc.start + 2 * TWO_PI, TWO_PI)
-            if arc.full or t_off <= arc.length:
-                parity += (inside & (off > t_off)).astype(int)
-    return np.asarray((k + parity) % 2)

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from overcon_cli.kinematics.rrrs.algebra import Structure, _p_poly, _q_poly, structure
+from overcon_cli.kinematics.rrrs.algebra import Structure, p_poly, q_poly, structure
 from overcon_cli.kinematics.rrrs.params import (
     AMBIGUOUS,
     GN_STEPS,
@@ -24,14 +24,34 @@ from overcon_cli.kinematics.se3 import wrap_pi
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
-__all__ = ["branch_angles", "closure_residual", "solve_points", "unit_vectors"]
+__all__ = [
+    "Geo",
+    "branch_angles",
+    "closure_residual",
+    "geo",
+    "hinge_axes",
+    "perp_norm",
+    "rot_u",
+    "solve_points",
+    "target",
+    "unit_vectors",
+    "w_vector",
+]
 
 # ------------------------------------------------------------------------------ kinematics
 
 
 @dataclass(frozen=True)
-class _Geo:
-    """Constant vectors of the link-1 frame."""
+class Geo:
+    """Sines and cosines of the twists, and the direction ``(fy, fz)`` of hinge 3 at alpha35 = 0.
+
+    Parameters
+    ----------
+    s24, c24, s46, c46 : float
+        ``sin``/``cos`` of alpha24 and alpha46.
+    fy, fz : float
+        ``-sin(alpha24 + alpha46)`` and ``cos(alpha24 + alpha46)``.
+    """
 
     s24: float
     c24: float
@@ -41,9 +61,16 @@ class _Geo:
     fz: float
 
 
-def _geo(p: RRRSParams) -> _Geo:
+def geo(p: RRRSParams) -> Geo:
+    """The constant vectors of the link-1 frame of ``p`` (see :class:`Geo`).
+
+    Examples
+    --------
+    >>> geo(RRRSParams(0, 1, 0, 0, 0, 0, math.pi / 2, 0, 1, 0, 0)).s24
+    1.0
+    """
     s24, c24, s46, c46 = math.sin(p.alpha24), math.cos(p.alpha24), math.sin(p.alpha46), math.cos(p.alpha46)
-    return _Geo(s24, c24, s46, c46, -(c24 * s46 + s24 * c46), c24 * c46 - s24 * s46)
+    return Geo(s24, c24, s46, c46, -(c24 * s46 + s24 * c46), c24 * c46 - s24 * s46)
 
 
 def _dot(a: Vec, b: Vec) -> FloatArray:
@@ -54,8 +81,25 @@ def _cross(a: Vec, b: Vec) -> Vec:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def _target(p: RRRSParams, g: _Geo, th: FloatArray) -> tuple[Vec, FloatArray, FloatArray]:
-    """T(alpha13) in the link-1 frame, and alpha, beta."""
+def target(p: RRRSParams, g: Geo, th: FloatArray) -> tuple[Vec, FloatArray, FloatArray]:
+    """The S centre seen from the foot of hinge 2 in the link-1 frame: ``T(alpha13)``, alpha, beta.
+
+    Parameters
+    ----------
+    p : RRRSParams
+        The linkage.
+    g : Geo
+        :func:`geo` of ``p``.
+    th : ndarray
+        Inputs alpha13, radians.
+
+    Returns
+    -------
+    T : Vec
+        ``(beta - a24, -alpha + a35 S24, h - a35 C24)``.
+    alpha, beta : ndarray
+        ``xc S13 - yc C13`` and ``xc C13 + yc S13``.
+    """
     s, c = np.sin(th), np.cos(th)
     al = p.xc * s - p.yc * c
     be = p.xc * c + p.yc * s
@@ -63,15 +107,45 @@ def _target(p: RRRSParams, g: _Geo, th: FloatArray) -> tuple[Vec, FloatArray, Fl
     return T, al, be
 
 
-def _w(p: RRRSParams, g: _Geo, c57: FloatArray, s57: FloatArray) -> tuple[Vec, Vec]:
-    """W(alpha57) and dW/dalpha57 in the link-1 frame at alpha35 = 0."""
+def w_vector(p: RRRSParams, g: Geo, c57: FloatArray, s57: FloatArray) -> tuple[Vec, Vec]:
+    """W(alpha57) and dW/dalpha57 in the link-1 frame at alpha35 = 0.
+
+    Parameters
+    ----------
+    p : RRRSParams
+        The linkage.
+    g : Geo
+        :func:`geo` of ``p``.
+    c57, s57 : ndarray
+        Cosine and sine of alpha57.
+
+    Returns
+    -------
+    W, dW : Vec
+        The reach of the chain beyond hinge 2 and its derivative by alpha57.
+    """
     W = (p.a46 + p.a68 * c57, p.a57 * g.fy + p.a68 * g.fz * s57, p.a57 * g.fz - p.a68 * g.fy * s57)
     dW = (-p.a68 * s57, p.a68 * g.fz * c57, -p.a68 * g.fy * c57)
     return W, dW
 
 
-def _rot_u(g: _Geo, v: Vec, c: FloatArray, s: FloatArray) -> Vec:
-    """Rotation of v about u = (0, -S24, C24) by the angle with cosine c, sine s."""
+def rot_u(g: Geo, v: Vec, c: FloatArray, s: FloatArray) -> Vec:
+    """Rotation of ``v`` about hinge 2, ``u = (0, -S24, C24)``, by the angle with cosine c, sine s.
+
+    Parameters
+    ----------
+    g : Geo
+        :func:`geo` of the linkage.
+    v : Vec
+        Vectors in the link-1 frame.
+    c, s : ndarray
+        Cosine and sine of the turn.
+
+    Returns
+    -------
+    Vec
+        The turned vectors.
+    """
     uy, uz = -g.s24, g.c24
     ud = v[1] * uy + v[2] * uz
     ux_v = (uy * v[2] - uz * v[1], uz * v[0], -uy * v[0])
@@ -79,7 +153,7 @@ def _rot_u(g: _Geo, v: Vec, c: FloatArray, s: FloatArray) -> Vec:
     return (v[0] * c + ux_v[0] * s, v[1] * c + ux_v[1] * s + k * uy, v[2] * c + ux_v[2] * s + k * uz)
 
 
-def _alpha35(g: _Geo, W: Vec, T: Vec) -> FloatArray:
+def _alpha35(g: Geo, W: Vec, T: Vec) -> FloatArray:
     """Eq. (19): the angle about u that turns the projection of W onto that of T."""
     uy, uz = -g.s24, g.c24
     wu, tu = W[1] * uy + W[2] * uz, T[1] * uy + T[2] * uz
@@ -89,14 +163,28 @@ def _alpha35(g: _Geo, W: Vec, T: Vec) -> FloatArray:
     return np.arctan2(cr[1] * uy + cr[2] * uz, _dot(wp, tp))
 
 
-def _perp_norm(g: _Geo, v: Vec) -> FloatArray:
+def perp_norm(g: Geo, v: Vec) -> FloatArray:
+    """Length of the part of ``v`` perpendicular to hinge 2 (``u = (0, -S24, C24)``).
+
+    Parameters
+    ----------
+    g : Geo
+        :func:`geo` of the linkage.
+    v : Vec
+        Vectors in the link-1 frame.
+
+    Returns
+    -------
+    ndarray
+        ``|v - (u . v) u|``.
+    """
     uy, uz = -g.s24, g.c24
     vu = v[1] * uy + v[2] * uz
     return np.sqrt(v[0] ** 2 + (v[1] - vu * uy) ** 2 + (v[2] - vu * uz) ** 2)
 
 
 def _closed_form57(
-    p: RRRSParams, st: Structure, g: _Geo, labels: NDArray[np.int_], al: FloatArray, be: FloatArray
+    p: RRRSParams, st: Structure, g: Geo, labels: NDArray[np.int_], al: FloatArray, be: FloatArray
 ) -> list[FloatArray]:
     """alpha57 from Eqs. (21)-(22); ``labels`` picks the +root (0) or -root (1) where there are two."""
     t = st.terms
@@ -113,7 +201,7 @@ def _closed_form57(
         return [np.asarray(np.arctan2(sign * np.sqrt(1.0 - c * c), c))]
     c = P / (2 * p.a46 * p.a68)
     s = Q / (p.a68 * g.s46)
-    pp, qq = _p_poly(t), _q_poly(t)
+    pp, qq = p_poly(t), q_poly(t)
     err_c = (pp.c0.e + pp.c1.e + pp.s1.e) / abs(2 * p.a46 * p.a68)
     err_s = (qq.c0.e + qq.s1.e) / abs(p.a68 * g.s46)
     if max(err_c, err_s) <= AMBIGUOUS:
@@ -128,17 +216,17 @@ def _closed_form57(
 
 
 def _gauss_newton(
-    p: RRRSParams, g: _Geo, T: Vec, a35: FloatArray, a57: FloatArray, steps: int = GN_STEPS
+    p: RRRSParams, g: Geo, T: Vec, a35: FloatArray, a57: FloatArray, steps: int = GN_STEPS
 ) -> tuple[FloatArray, FloatArray]:
     """Gauss-Newton steps on Rot_u(a35) W(a57) = T (Eq. 8 in the link-1 frame), vectorised."""
     uy, uz = -g.s24, g.c24
     for _ in range(steps):
         c35, s35, c57, s57 = np.cos(a35), np.sin(a35), np.cos(a57), np.sin(a57)
-        W, dW = _w(p, g, c57, s57)
-        V = _rot_u(g, W, c35, s35)
+        W, dW = w_vector(p, g, c57, s57)
+        V = rot_u(g, W, c35, s35)
         r = (V[0] - T[0], V[1] - T[1], V[2] - T[2])
         J1 = (uy * V[2] - uz * V[1], uz * V[0], -uy * V[0])
-        J2 = _rot_u(g, dW, c35, s35)
+        J2 = rot_u(g, dW, c35, s35)
         a, b, c = _dot(J1, J1), _dot(J1, J2), _dot(J2, J2)
         g1, g2 = _dot(J1, r), _dot(J2, r)
         mu = 1e-13 * (a + c) + 1e-300
@@ -283,14 +371,14 @@ def solve_points(
     True
     """
     st = st or structure(p)
-    g = _geo(p)
+    g = geo(p)
     th = np.asarray(alpha13, dtype=float)
     labels = np.broadcast_to(np.asarray(branch, dtype=int), th.shape)
-    T, al, be = _target(p, g, th)
+    T, al, be = target(p, g, th)
     floor = RESIDUAL_FACTOR * U * p.magnitude / p.scale
     xs, rs = [], []
     for a57 in _closed_form57(p, st, g, labels, al, be):
-        W, _ = _w(p, g, np.cos(a57), np.sin(a57))
+        W, _ = w_vector(p, g, np.cos(a57), np.sin(a57))
         a35 = _alpha35(g, W, T)
         res = closure_residual(p, th, a35, a57)
         bad = np.flatnonzero(res > floor)
@@ -339,12 +427,6 @@ def _select(
         np.asarray(np.stack([x[1] for x in xs])[pick, idx]),
         np.asarray(r[pick, idx]),
     )
-
-
-def _link_residual(p: RRRSParams, g: _Geo, T: Vec, a35: FloatArray, a57: FloatArray) -> FloatArray:
-    W, _ = _w(p, g, np.cos(a57), np.sin(a57))
-    V = _rot_u(g, W, np.cos(a35), np.sin(a35))
-    return np.asarray((V[0] - T[0]) ** 2 + (V[1] - T[1]) ** 2 + (V[2] - T[2]) ** 2)
 
 
 def hinge_axes(

@@ -32,7 +32,19 @@ __all__ = ["BUILDERS", "SynthesisError"]
 
 
 class SynthesisError(DomainError):
-    """A family linkage cannot be built (bad key or value, or it would not move genuinely)."""
+    """A family linkage cannot be built (bad key or value, or it would not move genuinely).
+
+    Parameters
+    ----------
+    message : str
+        One line; it names the key when the error is about one.
+    key : str, optional
+        The family key at fault (the command line names its flag with it).
+    """
+
+    def __init__(self, message: str, key: str | None = None) -> None:
+        super().__init__(message)
+        self.key = key
 
 
 def _need(cond: bool, why: str) -> None:
@@ -56,17 +68,7 @@ def _place(
     """Build parameters from intrinsic ones; angles in degrees."""
     ph = math.radians(phi)
     return RRRSParams(
-        a13,
-        a24,
-        a35,
-        a46,
-        a57,
-        a68,
-        math.radians(al24),
-        math.radians(al46),
-        R * math.cos(ph),
-        R * math.sin(ph),
-        a13 + h,
+        a13, a24, a35, a46, a57, a68, al24, al46, R * math.cos(ph), R * math.sin(ph), a13 + h, unit="deg"
     )
 
 

@@ -15,7 +15,7 @@ from overcon_cli.kinematics.se3 import Array, angle_gap
 from overcon_cli.model.errors import DomainError, one_line
 
 if TYPE_CHECKING:
-    from overcon_cli.kinematics.rrrs.closure import Closure
+    from overcon_cli.kinematics.rrrs.result import Closure
 
 __all__ = ["walk"]
 

@@ -1,0 +1,329 @@
+"""Tracing the assembly branches of an RRRS linkage over the inputs alpha13.
+
+Every sample, and :data:`~overcon_cli.kinematics.rrrs.params.CERT_POINTS` fixed points inside
+every arc of the closure set (so that the verdict does not depend on the number of samples), gets
+the closed-form root refined on Eq. (8) and is certified by the forward-kinematics residual.
+
+A branch moves *genuinely* on an arc when alpha35 and alpha57 both vary there. A hinge is locked
+when the range of its angle over the arc is ``<= LOCK_FLOOR`` rad, or, for a range below
+``SUSPECT``, ``<= LOCK_FACTOR`` times its *data noise*: the largest change of that angle along the
+arc when every input is perturbed by ``JIGGLE`` units of round-off (``JIGGLES`` deterministic
+copies). So an exactly idle linkage stays idle under scaling and frame shifts even where rounding
+makes its locked angle wander, while a genuine motion whose hinge turns by far less than a degree
+still counts. A free hinge angle (S centre on the axis of hinge 3, coaxial hinges 2 and 3) counts
+as locked.
+
+Joint ranges: on each arc a hinge angle is unwrapped and shifted by whole turns so that its
+minimum is in (-180, 180] (a hinge that turns through 180 deg ends above 180); over several arcs
+the range is the shortest arc of the circle holding them all (:func:`circular_hull`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from overcon_cli.kinematics.rrrs.algebra import Structure, structure
+from overcon_cli.kinematics.rrrs.arcs import Arc, ClosureSet, branch_labels
+from overcon_cli.kinematics.rrrs.chain import branch_angles, solve_points
+from overcon_cli.kinematics.rrrs.params import (
+    JIGGLE,
+    JIGGLES,
+    LOCK_FACTOR,
+    LOCK_FLOOR,
+    NUMERIC_KEYS,
+    SUSPECT,
+    TWO_PI,
+    BoolArray,
+    FloatArray,
+    RRRSParams,
+    U,
+)
+from overcon_cli.kinematics.rrrs.result import HINGES, Branch, Hinge
+from overcon_cli.kinematics.se3 import wrap_angle, wrap_pi
+
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
+
+__all__ = ["circular_hull", "locked_hinges", "trace_branch"]
+
+
+def _unwrapped_range(x: FloatArray) -> tuple[float, float]:
+    """``[lo, hi]`` of the unwrapped angle, shifted by whole turns so that ``lo`` is in (-pi, pi]."""
+    y = np.unwrap(x)
+    lo, hi = float(y.min()), float(y.max())
+    shift = lo - wrap_angle(lo)
+    return lo - shift, hi - shift
+
+
+@dataclass(frozen=True)
+class _ArcTrace:
+    arc: Arc
+    certified: bool
+    ranges: dict[str, tuple[float, float]]
+    noise: dict[str, float]
+
+
+def _jiggled(p: RRRSParams, i: int) -> RRRSParams:
+    """``p`` with every input scaled by ``1 +- JIGGLE u`` (a fixed sign pattern per ``i``)."""
+    vals = {}
+    for j, key in enumerate(NUMERIC_KEYS):
+        sign = 1.0 if ((((i + 1) * 2654435761) >> (j + 3)) & 1) else -1.0
+        vals[key] = getattr(p, key) * (1.0 + sign * JIGGLE * U)
+    return RRRSParams(**vals, name=p.name)
+
+
+def _data_noise(
+    p: RRRSParams,
+    st: Structure,
+    pts: FloatArray,
+    labels: NDArray[np.int_],
+    a35: FloatArray,
+    a57: FloatArray,
+    keys: Sequence[str],
+) -> dict[str, float]:
+    """Largest change of the hinge angles ``keys`` at ``pts`` over the perturbed copies of ``p``."""
+    noise = dict.fromkeys(keys, 0.0)
+    used = 0
+    for i in range(JIGGLES):
+        q = _jiggled(p, i)
+        sq = structure(q)
+        if sq.case != st.case:
+            continue
+        used += 1
+        b35, b57 = branch_angles(q, pts, labels, sq)
+        for k, a, b in (("alpha35", a35, b35), ("alpha57", a57, b57)):
+            if k in noise:
+                noise[k] = max(noise[k], float(np.max(np.abs(wrap_pi(b - a)))))
+    return noise if used else dict.fromkeys(keys, math.inf)
+
+
+def _trace_arc(
+    p: RRRSParams,
+    st: Structure,
+    cs: ClosureSet,
+    k: int,
+    arc: Arc,
+    theta: FloatArray,
+    tol: float,
+    at_samples: tuple[FloatArray, FloatArray, FloatArray],
+) -> _ArcTrace:
+    """Certify an arc at its samples and 62 fixed interior points; ranges and data noise there."""
+    inside = arc.contains(theta)
+    extra = arc.interior()
+    if not arc.full:
+        extra = np.concatenate([[arc.start], extra, [arc.start + arc.length]])
+    e35, e57, eres = solve_points(p, extra, branch_labels(cs, k, extra), st)
+    lo13 = arc.start if not arc.full else -math.pi
+    if arc.full:  # samples and extra points are each in order from -pi: merge them in O(n)
+        where = np.searchsorted(theta, extra)
+        pts = np.insert(theta, where, extra)
+        a35 = np.insert(at_samples[0], where, e35)
+        a57 = np.insert(at_samples[1], where, e57)
+        cert_ok = bool(np.all(at_samples[2] <= tol) and np.all(eres <= tol))
+        ranges = {
+            "alpha13": (lo13, lo13 + arc.length),
+            "alpha35": _unwrapped_range(a35),
+            "alpha57": _unwrapped_range(a57),
+        }
+    else:
+        pts = np.concatenate([theta[inside], extra])
+        a35 = np.concatenate([at_samples[0][inside], e35])
+        a57 = np.concatenate([at_samples[1][inside], e57])
+        res = np.concatenate([at_samples[2][inside], eres])
+        cert = np.ones(pts.size, dtype=bool)
+        off = np.mod(pts - arc.start, TWO_PI)
+        n_in = int(inside.sum())  # the ends are branch points: first and last, not certified
+        off[n_in] = 0.0
+        off[-1] = arc.length
+        cert[[n_in, pts.size - 1]] = False
+        order = np.argsort(off, kind="stable")
+        pts, a35, a57, res, cert = pts[order], a35[order], a57[order], res[order], cert[order]
+        cert_ok = bool(np.all(res[cert] <= tol))
+        ranges = {
+            "alpha13": (lo13, lo13 + arc.length),
+            "alpha35": _unwrapped_range(a35),
+            "alpha57": _unwrapped_range(a57),
+        }
+    small = [key for key in ("alpha35", "alpha57") if LOCK_FLOOR < ranges[key][1] - ranges[key][0] < SUSPECT]
+    noise = _data_noise(p, st, pts, branch_labels(cs, k, pts), a35, a57, small) if small else {}
+    return _ArcTrace(arc, cert_ok, ranges, noise)
+
+
+def locked_hinges(
+    st: Structure, ranges: Mapping[str, tuple[float, float]], noise: Mapping[str, float] | None = None
+) -> tuple[Hinge, ...]:
+    """Hinge angles that do not vary on an arc (the rule of the module docstring).
+
+    Parameters
+    ----------
+    st : Structure
+        The closed form of the linkage (a free alpha57 counts as locked).
+    ranges : mapping
+        ``[lo, hi]`` of each hinge angle over the arc, radians.
+    noise : mapping, optional
+        Data noise of the hinge angles whose range is suspect.
+
+    Returns
+    -------
+    tuple of str
+        The locked hinge angles, in the order alpha13, alpha35, alpha57.
+    """
+    noise = noise or {}
+    out: list[Hinge] = [
+        k for k in HINGES if ranges[k][1] - ranges[k][0] <= max(LOCK_FLOOR, LOCK_FACTOR * noise.get(k, 0.0))
+    ]
+    if st.case in ("a68=0", "coaxial-23") and "alpha57" not in out:
+        out.append("alpha57")
+    return tuple(out)
+
+
+def _runs(mask: BoolArray, theta: FloatArray) -> list[Arc]:
+    """Arcs spanned by runs of >= 2 consecutive True samples (cyclic): the fallback motion."""
+    n = mask.size
+    if mask.all():
+        return [Arc(-math.pi, TWO_PI)]
+    if not mask.any():
+        return []
+    step = TWO_PI / n
+    start = int(np.argmin(mask))
+    arcs: list[Arc] = []
+    run: list[int] = []
+    for j in range(1, n + 2):
+        i = (start + j) % n
+        if mask[i] and j <= n:
+            run.append(i)
+            continue
+        if len(run) >= 2:
+            arcs.append(Arc(float(theta[run[0]]), step * (len(run) - 1)))
+        run = []
+    return arcs
+
+
+def _branch_label(st: Structure, k: int, cs: ClosureSet) -> str:
+    swap = " (swaps at tangencies)" if cs.tangencies else ""
+    if st.case == "a46=0":
+        return ("C57 >= 0" if k == 0 else "C57 <= 0") + swap
+    if st.case == "S46=0":
+        return ("S57 >= 0" if k == 0 else "S57 <= 0") + swap
+    if st.case in ("a68=0", "coaxial-23"):
+        return "alpha57 free (set to 0)"
+    return "unique (Eqs. 21-22)"
+
+
+def _merge_ranges(traces: Sequence[_ArcTrace]) -> dict[str, list[float]]:
+    """Per angle, the shortest arc of the circle that holds every interval's range (degrees)."""
+    keys = dict.fromkeys(k for tr in traces for k in tr.ranges)
+    return {
+        key: circular_hull(
+            [(math.degrees(lo), math.degrees(hi)) for tr in traces for lo, hi in [tr.ranges[key]]]
+        )
+        for key in keys
+    }
+
+
+def circular_hull(ranges: Sequence[tuple[float, float]]) -> list[float]:
+    """The shortest ``[lo, hi]`` (degrees, ``lo`` in (-180, 180]) that holds every range modulo 360.
+
+    Ranges that are the same angles a turn apart count once: ``[-180, 0]`` and ``[180, 360]``
+    give ``[180, 360]``, not 540 degrees of travel. Ranges that cover the circle give a full
+    turn (more when one range alone turns further).
+
+    Examples
+    --------
+    >>> circular_hull([(-180.0, -0.0), (180.0, 360.0)])
+    [180.0, 360.0]
+    >>> circular_hull([(10.0, 20.0), (170.0, 190.0)])
+    [10.0, 190.0]
+    >>> circular_hull([(170.0, 190.0), (-175.0, -150.0)])
+    [170.0, 210.0]
+    """
+    if len(ranges) == 1:
+        return [float(ranges[0][0]), float(ranges[0][1])]
+    spans = [hi - lo for lo, hi in ranges]
+    widest = max(spans)
+    starts = [lo % 360.0 for lo, _ in ranges]
+    best: tuple[float, float] | None = None
+    for c in starts:
+        length = max((s - c) % 360.0 + w for s, w in zip(starts, spans, strict=True))
+        if best is None or length < best[1] - 1e-9:
+            best = (c, length)
+    assert best is not None
+    c, length = best
+    if length >= 360.0:
+        length = max(360.0, widest)
+    lo = c - 360.0 if c > 180.0 else c
+    return [lo, lo + length]
+
+
+def trace_branch(
+    p: RRRSParams, st: Structure, cs: ClosureSet, k: int, theta: FloatArray, tol: float
+) -> tuple[Branch, list[str]]:
+    """Follow branch ``k`` over the samples ``theta`` and certify its arcs of motion.
+
+    Parameters
+    ----------
+    p : RRRSParams
+        The linkage.
+    st : Structure
+        Its closed form.
+    cs : ClosureSet
+        Its algebraic closure set.
+    k : int
+        The branch (0 or 1: the closed-form root, swapped at tangencies).
+    theta : ndarray
+        Sample inputs alpha13, radians, increasing.
+    tol : float
+        Certification tolerance of the residual, relative to the link scale.
+
+    Returns
+    -------
+    Branch
+        The branch over the samples.
+    list of str
+        Notes on samples of the closure set that did not certify.
+    """
+    a35, a57, res = solve_points(p, theta, branch_labels(cs, k, theta), st)
+    at = (a35, a57, res)
+    in_set = np.zeros(theta.size, dtype=bool)
+    for arc in cs.arcs:
+        in_set |= arc.contains(theta)
+    closed = in_set & (res <= tol)
+    notes: list[str] = []
+    traces = [_trace_arc(p, st, cs, k, arc, theta, tol, at) for arc in cs.arcs if arc.length > LOCK_FLOOR]
+    if not all(tr.certified for tr in traces) or bool(np.any(in_set & ~closed)):
+        notes.append(
+            f"branch {k}: closure not certified at {int(np.sum(in_set & ~closed))} samples of "
+            "the algebraic closure set; motion taken from runs of certified samples"
+        )
+        traces = [_trace_arc(p, st, cs, k, a, theta, tol, at) for a in _runs(closed, theta)]
+        traces = [tr for tr in traces if tr.certified and tr.arc.length > LOCK_FLOOR]
+        closed &= np.any([tr.arc.contains(theta) for tr in traces], axis=0) if traces else False
+    per_arc = [locked_hinges(st, tr.ranges, tr.noise) for tr in traces]
+    genuine = any(not lk for lk in per_arc)
+    locked = () if genuine else tuple(dict.fromkeys(x for lk in per_arc for x in lk))
+    motion = tuple(sorted(iv for tr in traces for iv in tr.arc.degrees()))
+    max_res = float(res[closed].max()) if closed.any() else float(res.max())
+    interval_ranges = tuple(
+        {key: [math.degrees(v[0]), math.degrees(v[1])] for key, v in tr.ranges.items()} for tr in traces
+    )
+    branch = Branch(
+        label=_branch_label(st, k, cs),
+        alpha35=a35,
+        alpha57=a57,
+        residual=res,
+        closed=closed,
+        motion=motion,
+        joint_ranges_deg=_merge_ranges(traces),
+        interval_ranges_deg=interval_ranges,
+        locked=locked,
+        genuine=genuine,
+        max_residual=max_res,
+        min_residual=float(res.min()),
+        full_rotation=any(tr.arc.full for tr in traces),
+    )
+    return branch, notes
