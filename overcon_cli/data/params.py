@@ -30,14 +30,13 @@ from overcon_cli.data.safe_yaml import parse_text, read_document
 from overcon_cli.model.errors import InputError, short_repr
 from overcon_cli.model.rrrs import (
     ANGLE_KEYS,
-    ANGLE_UNITS,
     LENGTH_KEYS,
     NONNEG_KEYS,
     NUMERIC_KEYS,
     POINT_KEYS,
-    AngleUnit,
     RRRSParams,
 )
+from overcon_cli.model.types import ANGLE_UNITS, AngleUnit
 
 __all__ = [
     "MAX_ANGLE_DEG",

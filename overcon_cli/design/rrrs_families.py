@@ -25,10 +25,11 @@ from overcon_cli.kinematics.numeric import IDENTITY_FACTOR, Bounded, U, datum, s
 from overcon_cli.kinematics.rrrs import solve
 from overcon_cli.kinematics.rrrs.families import BUILDERS, SynthesisError
 from overcon_cli.model.errors import short_repr
-from overcon_cli.model.rrrs import LENGTH_KEYS, AngleUnit, RRRSParams
+from overcon_cli.model.rrrs import LENGTH_KEYS, RRRSParams
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog, FamilyCondition, RRRSFamily
+    from overcon_cli.model.types import AngleUnit
 
 __all__ = [
     "MAX_SETTING_ANGLE_DEG",

@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from overcon_cli.kinematics import rrrs
-from overcon_cli.kinematics.rrrs.closure import circular_hull
+from overcon_cli.kinematics.rrrs.branches import circular_hull
 from overcon_cli.kinematics.rrrs.families import SynthesisError
 from overcon_cli.model.errors import DomainError, one_line
 

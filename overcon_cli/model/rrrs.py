@@ -16,23 +16,22 @@ import math
 import numbers
 from collections.abc import Callable
 from dataclasses import KW_ONLY, InitVar, dataclass, replace
-from typing import Literal
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from overcon_cli.model.types import AngleUnit
 
 __all__ = [
     "ANGLE_KEYS",
-    "ANGLE_UNITS",
     "LENGTH_KEYS",
     "NONNEG_KEYS",
     "NUMERIC_KEYS",
     "POINT_KEYS",
     "SYMBOLS",
-    "AngleUnit",
     "RRRSParams",
     "to_radians",
 ]
 
-AngleUnit = Literal["deg", "rad"]  #: unit of an angle handed in or out
-ANGLE_UNITS: tuple[AngleUnit, ...] = ("deg", "rad")
 LENGTH_KEYS: tuple[str, ...] = ("a13", "a24", "a35", "a46", "a57", "a68")
 ANGLE_KEYS: tuple[str, ...] = ("alpha24", "alpha46")
 POINT_KEYS: tuple[str, ...] = ("xc", "yc", "zc")

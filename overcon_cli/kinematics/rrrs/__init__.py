@@ -23,7 +23,8 @@ from overcon_cli.kinematics.rrrs.params import (
     RRRSParams,
     U,
 )
-from overcon_cli.kinematics.rrrs.result import VERDICTS, Branch, Closure, Verdict
+from overcon_cli.kinematics.rrrs.result import Branch, Closure
+from overcon_cli.model.types import VERDICTS, Verdict
 
 __all__ = [
     "ANGLE_KEYS",

@@ -12,12 +12,10 @@ from typing import TYPE_CHECKING, Literal, get_args
 if TYPE_CHECKING:
     from overcon_cli.kinematics.rrrs.algebra import Case
     from overcon_cli.kinematics.rrrs.params import BoolArray, FloatArray, RRRSParams
+    from overcon_cli.model.types import Verdict
 
-__all__ = ["HINGES", "VERDICTS", "Branch", "Closure", "Hinge", "Verdict"]
+__all__ = ["HINGES", "Branch", "Closure", "Hinge"]
 
-#: What the closure says about a linkage (Section 3).
-Verdict = Literal["mobile", "idle", "rigid", "unassemblable"]
-VERDICTS: tuple[Verdict, ...] = get_args(Verdict)
 #: The hinge angles of the loop: the input alpha13 and the two others.
 Hinge = Literal["alpha13", "alpha35", "alpha57"]
 HINGES: tuple[Hinge, ...] = get_args(Hinge)

@@ -18,7 +18,8 @@ from overcon_cli.kinematics.rrrs.params import FloatArray, RRRSParams, U
 
 if TYPE_CHECKING:
     from overcon_cli.kinematics.rrrs.algebra import Structure
-    from overcon_cli.kinematics.rrrs.result import Branch, Hinge, Verdict
+    from overcon_cli.kinematics.rrrs.result import Branch, Hinge
+    from overcon_cli.model.types import Verdict
 
 __all__ = ["HINGE", "decide"]
 
