@@ -126,6 +126,10 @@ entries:
     relations: [s-point-on-bennett-axis4, s-point-on-symmetry-plane]
     printed: ["d1 = d2 = 0", "a12/S(alpha12) = a23/S(alpha23)", "a34 = (a23^2 + d3^2 tan^2(alpha12))^0.5"]
     confidence: medium
+    note: >-
+      As printed, a34 = (a23^2 + d3^2 tan^2(alpha12))^0.5 does not assemble or measures n - 6; the
+      project's condition (relation s-point-on-bennett-axis4) has a12 in place of a23, which gives
+      n - 5 and agrees with Eq. 26 (tests/design/test_departures.py).
     source: Table 5.12
   - id: sg-13
     number: 13
@@ -136,6 +140,10 @@ entries:
     relations: [double-bennett-shared-axis]
     printed: ["d1 = d2 = d3 = 0", "d4 = d5 = 0", "a12/S(alpha12) = a23/S(alpha23)", "a23 = a34 = a45"]
     confidence: medium
+    note: >-
+      The bondings' conditions (relation double-bennett-shared-axis) have two assembly modes: as two
+      Bennett linkages sharing an axis the loop moves with M = 2 (the witness is built so), the
+      other closures of the same parameters move with M = 1 (tests/design/test_departures.py).
     source: Table 5.13
   - id: sg-14
     number: 14

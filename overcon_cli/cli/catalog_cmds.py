@@ -69,6 +69,13 @@ def show(ident: str, seed: int) -> None:
     found = find(st.catalog(), ident)
     if found.bonding is not None:
         st.emit(views.bonding_detail(found.bonding, certify_bonding(found.bonding, seed)))
+    elif found.kind == "example_manipulators":
+        from overcon_cli.design.verification import select_jobs
+
+        assert found.entry is not None
+        (job,) = select_jobs(st.catalog(), [found.id])
+        c = job.run(seed, 1)
+        st.emit(views.example_detail(found.entry, job.readings(seed), job.construction(), c))
     else:
         assert found.entry is not None
         st.emit(views.catalog_entry(found.kind, found.entry))

@@ -200,7 +200,7 @@ def verify_cmd(
             ):
                 st.log(f"{job.id}: {'certified' if c.certified else 'not certified'}")
                 ok &= c.certified
-                views.add_verdict(writer, job, c)
+                views.add_verdict(writer, job, c, job.readings(seed))
                 bar.advance()
     finally:
         writer.close()

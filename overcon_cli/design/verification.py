@@ -13,9 +13,13 @@ from dataclasses import dataclass
 from fnmatch import fnmatchcase
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
+
 from overcon_cli.design.certification import Certification, certify_loop
 from overcon_cli.design.enumeration import NO_RELATION, Bonding, enumerate_bondings
+from overcon_cli.design.table9 import READINGS, ReadingResult, measure_reading
 from overcon_cli.kinematics.relations import applies
+from overcon_cli.model.conditions import loop_conditions
 from overcon_cli.model.errors import DomainError, one_line
 from overcon_cli.model.loop import Loop
 
@@ -71,8 +75,50 @@ class Job:
             The verdict with its witness geometry and ground choices.
         """
         return certify_loop(
-            self.id, self.loop, self.expected, seed, trials, shapes, structure=self.kind == "group"
+            self.id,
+            self.loop,
+            self.expected,
+            seed,
+            trials,
+            shapes,
+            measure_uncovered=self.kind != "example",  # an example's print is measured by its readings
+            structure=self.kind == "group",
         )
+
+    def readings(self, seed: int, draws: int = 3) -> tuple[ReadingResult, ...]:
+        """A Table 9 example's readings of its printed conditions, each built and measured.
+
+        Parameters
+        ----------
+        seed : int
+            Seed of the random parameters (each reading draws from its own stream).
+        draws : int
+            Parameter sets per reading.
+
+        Returns
+        -------
+        tuple of ReadingResult
+            Empty for a bonding or a group.
+        """
+        if self.kind != "example":
+            return ()
+        return tuple(
+            measure_reading(r, self.loop.n, self.expected, np.random.default_rng([seed, k]), draws)
+            for k, r in enumerate(READINGS.get(self.id, ()))
+        )
+
+    def construction(self) -> dict[str, Any]:
+        """The project's construction of an example: its relation and DH conditions.
+
+        Returns
+        -------
+        dict
+            ``relation`` (None when no relation of the catalog builds the loop) and ``conditions``
+            (sufficient DH conditions of that relation; empty without one).
+        """
+        if self.loop.junction == NO_RELATION:
+            return {"relation": None, "conditions": []}
+        return {"relation": self.loop.junction, "conditions": loop_conditions(self.loop, "dh")}
 
     def describe(self) -> dict[str, Any]:
         """What is being certified (merged into the ``verify`` record).

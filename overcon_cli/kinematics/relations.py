@@ -18,7 +18,9 @@ point. The linear-angular ones (derived by the project, ``catalog/relations.yaml
     L3 or T3 + P_k: the mirror triple, the P axes parallel to its plane.
 ``double-bennett-shared-axis``
     L3 + L4: a second Bennett 4R as the L4 block, its end axis next to the L3 block on the first
-    Bennett's fourth axis.
+    Bennett's fourth axis. Built so, the loop is on its M = 2 assembly mode; the same DH
+    parameters also close in a second mode that moves with M = 1 only
+    (``tests/design/test_departures.py``), so the witness is never solved from the parameters.
 
 ``printed`` builds a loop from the printed block conditions alone (L: equal a/sin alpha and d = 0
 along the block; T: alpha = pi/2, equal a, d = 0; the other block placed at random): it is how a

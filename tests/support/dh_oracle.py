@@ -136,3 +136,84 @@ def axes(p: dict[str, float], n: int, theta: np.ndarray) -> tuple[np.ndarray, np
     """Joint axes (frame origins and z) of the closed loop."""
     fr = _frames(p, n, theta)[:n]
     return np.array([f[:3, 3] for f in fr]), np.array([f[:3, 2] for f in fr])
+
+
+def dh_from_axes(points: np.ndarray, dirs: np.ndarray, eps: float = 1e-9) -> dict[str, float]:
+    """DH parameters ``a_k, alpha_k, d_k`` (0-based) recomputed from a loop's axes (as directed).
+
+    Link k joins axis k to axis k + 1: ``a`` the common-normal length (>= 0), ``x`` the normal from
+    axis k to axis k + 1 (``u_k x u_k+1`` when the axes meet), ``alpha`` the twist about it. For
+    parallel or coincident axes the normal is not unique: it is taken through the foot of the
+    previous normal (so ``d_k = 0`` there and the offset of a run of parallel axes collects on the
+    run's last axis, the usual DH choice). ``d_k`` is the offset along axis k between the feet of
+    normals k - 1 and k. The run may not start the loop: the first link with a unique normal is
+    found first.
+    """
+    n = len(points)
+    u = dirs / np.linalg.norm(dirs, axis=1, keepdims=True)
+    foot_out: list[np.ndarray | None] = [None] * n  # foot of normal k on axis k
+    foot_in: list[np.ndarray | None] = [None] * n  # foot of normal k on axis k + 1
+    a, alpha, x_axis = np.zeros(n), np.zeros(n), [np.zeros(3)] * n
+
+    def unique(k: int) -> bool:
+        return bool(np.linalg.norm(np.cross(u[k], u[(k + 1) % n])) > eps)
+
+    start = next(k for k in range(n) if unique(k))
+    for step in range(n):
+        k = (start + step) % n
+        j = (k + 1) % n
+        w = np.cross(u[k], u[j])
+        if unique(k):
+            # closest points of the two lines
+            r = points[j] - points[k]
+            m = np.array([[u[k] @ u[k], -(u[k] @ u[j])], [u[k] @ u[j], -(u[j] @ u[j])]])
+            s, t = np.linalg.solve(m, [r @ u[k], r @ u[j]])
+            p, q = points[k] + s * u[k], points[j] + t * u[j]
+        else:
+            prev = foot_in[k]
+            p = prev if prev is not None else points[k]
+            q = points[j] + ((p - points[j]) @ u[j]) * u[j]
+        foot_out[k], foot_in[j] = p, q
+        a[k] = float(np.linalg.norm(q - p))
+        if a[k] > eps:
+            x = (q - p) / a[k]
+        elif np.linalg.norm(w) > eps:
+            x = w / np.linalg.norm(w)
+        else:
+            x = x_axis[(k - 1) % n] - (x_axis[(k - 1) % n] @ u[k]) * u[k]
+            x = x / np.linalg.norm(x)
+        x_axis[k] = x
+        alpha[k] = float(np.arctan2(np.cross(u[k], u[j]) @ x, u[k] @ u[j]))
+    d = np.array([float((foot_out[k] - foot_in[k]) @ u[k]) for k in range(n)])  # type: ignore[operator]
+    return {
+        **{f"a_{k}": float(a[k]) for k in range(n)},
+        **{f"alpha_{k}": float(alpha[k]) for k in range(n)},
+        **{f"d_{k}": float(d[k]) for k in range(n)},
+    }
+
+
+def printed_as_formula(cond: str) -> str:
+    """The paper's notation made explicit: ``tan^2(x)`` -> ``tan(x)^2``, ``(X)^0.5`` ->
+    ``sqrt(X)``, a space between factors -> ``*`` (for :func:`equations`)."""
+    text = re.sub(r"tan\^2\(([^()]*)\)", r"tan(\1)^2", cond)
+    text = re.sub(r"(?<=[\w)])\s+(?=[a-zA-Z(])", "*", text)
+    return re.sub(r"\(([^()]*(?:\([^()]*\)[^()]*)*)\)\^0\.5", r"sqrt(\1)", text)
+
+
+def screw_mobility(points: np.ndarray, dirs: np.ndarray) -> tuple[int, list[tuple[int, int]], list[int]]:
+    """n - rank of the screw matrix, the coaxial pairs and the joints with a zero kernel row."""
+    u = dirs / np.linalg.norm(dirs, axis=1, keepdims=True)
+    screws = np.hstack([u, np.cross(points, u)])
+    _, s, vt = np.linalg.svd(screws.T)
+    rank = int((s > 1e-8 * s[0]).sum())
+    kernel = vt[rank:].T
+    n = len(points)
+    pairs = [
+        (i + 1, j + 1)
+        for i in range(n)
+        for j in range(i + 1, n)
+        if np.linalg.norm(np.cross(u[i], u[j])) < 1e-7
+        and np.linalg.norm(np.cross(points[j] - points[i], u[i])) < 1e-7
+    ]
+    locked = [k + 1 for k in range(n) if kernel.shape[1] and np.linalg.norm(kernel[k]) < 1e-6]
+    return n - rank, pairs, locked

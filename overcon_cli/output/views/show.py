@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+from overcon_cli.design.departures import DEPARTURES
 from overcon_cli.output.report import Column, Report, Table
 
 if TYPE_CHECKING:
@@ -29,6 +30,11 @@ def bonding_detail(b: Bonding, c: Certification) -> Report:
             "relation",
             f"{b.relation.id}: {b.relation.sentence}" if b.relation else "none (no relation builds it)",
         ],
+        *(
+            [["departure from the print", DEPARTURES[b.relation.id]]]
+            if b.relation and b.relation.id in DEPARTURES
+            else []
+        ),
         ["certified", "yes" if c.certified else f"no: {c.reason}"],
         [
             "mobility measured",

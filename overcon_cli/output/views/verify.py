@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import IO, TYPE_CHECKING, Any
 
 from overcon_cli.output.batch import BatchWriter, Case
@@ -9,9 +10,10 @@ from overcon_cli.output.report import Column
 
 if TYPE_CHECKING:
     from overcon_cli.design.certification import Certification
+    from overcon_cli.design.table9 import ReadingResult
     from overcon_cli.design.verification import Job
 
-__all__ = ["add_verdict", "verification_writer"]
+__all__ = ["add_verdict", "construction_note", "readings_note", "verification_writer"]
 
 
 _VERIFY_COLUMNS = [
@@ -40,9 +42,42 @@ def verification_writer(fmt: str, out: IO[str], seed: int, trials: int, run: dic
     )
 
 
-def add_verdict(writer: BatchWriter, job: Job, c: Certification) -> None:
-    """Write one ``verify`` result: record, table row, CI test case."""
+def readings_note(readings: Sequence[ReadingResult]) -> str:
+    """What each reading of a Table 9 example's print measures, in one line.
+
+    Examples
+    --------
+    >>> from overcon_cli.design.table9 import READINGS, ReadingResult
+    >>> r = ReadingResult(READINGS["ex-9.2"][0], 3, 0, None, None, (), (), False, 0.2)
+    >>> readings_note([r])
+    'as printed: does not assemble (no closure in 3 draws; smallest error 2.0e-01)'
+    """
+    return "; ".join(f"{r.reading.name}: {r.measures}" for r in readings)
+
+
+def construction_note(relation: str | None, c: Certification) -> str:
+    """The project's construction of an example and its verdict, in one phrase."""
+    if relation is None:
+        return f"the project's construction: none ({c.reason})"
+    return f"the project's construction ({relation}): " + ("certified" if c.certified else c.reason)
+
+
+def add_verdict(
+    writer: BatchWriter, job: Job, c: Certification, readings: Sequence[ReadingResult] = ()
+) -> None:
+    """Write one ``verify`` result: record, table row, CI test case.
+
+    A Table 9 example also gets its ``readings`` (the print built literally, and named
+    departures, each with what it measures) and the project's ``construction``; the
+    certificate, witness and verdict are the construction's.
+    """
     rec = {**c.to_record(), **job.describe(), "error": None}
+    note = c.reason
+    if job.kind == "example":
+        rec["construction"] = job.construction()
+        rec["readings"] = [r.to_record() for r in readings]
+        built = construction_note(rec["construction"]["relation"], c)
+        note = f"{readings_note(readings)}; {built}"
     cert = c.certificate
     path = cert.get("path_rad")
     row = [
@@ -54,7 +89,7 @@ def add_verdict(writer: BatchWriter, job: Job, c: Certification) -> None:
         f"{path:.2f}" if isinstance(path, float) else "-",
         c.ee_dof if c.ee_dof is not None else "-",
         "yes" if c.certified else "NO",
-        c.reason,
+        note,
     ]
     case = Case(c.bonding, "pass" if c.certified else "failure", c.reason or "certified")
     writer.add(rec, row, case)
