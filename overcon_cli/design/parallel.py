@@ -18,6 +18,7 @@ and a fresh pool takes the rest.
 
 from __future__ import annotations
 
+import contextlib
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
@@ -27,7 +28,7 @@ if TYPE_CHECKING:
     from overcon_cli.design.certification import Certification
     from overcon_cli.design.verification import Job
 
-__all__ = ["CHUNK", "WINDOW_PER_JOB", "certify_job", "ordered_map", "resolve_jobs"]
+__all__ = ["CHUNK", "WINDOW_PER_JOB", "certify_job", "ordered_map", "resolve_jobs", "sigint_ignored"]
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -53,6 +54,28 @@ def resolve_jobs(value: str | int) -> int:
     if n < 1:
         raise ValueError(f"must be a positive integer or 'auto', got {value!r}")
     return n
+
+
+@contextlib.contextmanager
+def sigint_ignored() -> Iterator[None]:
+    """Ignore SIGINT while worker processes are started, so that they start with it ignored.
+
+    A terminal's Ctrl-C goes to the whole process group; a worker that ignores it from its
+    first instruction never prints a ``KeyboardInterrupt`` traceback, and this process, which
+    alone takes the signal, stops them. (A process started while SIGINT is ignored keeps it
+    ignored across ``exec``, and Python then installs no handler of its own.)
+    """
+    import signal
+
+    try:
+        old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    except ValueError:  # not the main thread: nothing to do
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
 
 
 def _power(context: int, x: int) -> int:
@@ -90,7 +113,11 @@ def _pool(jobs: int, context: Any, fn_module: str) -> Any:
     method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
     ctx = multiprocessing.get_context(method)
     if method == "forkserver":
+        from multiprocessing import forkserver
+
         ctx.set_forkserver_preload(["numpy", fn_module])
+        with sigint_ignored():  # the server, and so every worker forked from it, ignores Ctrl-C
+            forkserver.ensure_running()
     return ProcessPoolExecutor(max_workers=jobs, mp_context=ctx, initializer=_init, initargs=(context,))
 
 

@@ -202,15 +202,18 @@ def open_engine(
     if scheduler is not None:
         client = _connect(distributed, check_address(scheduler), timeout)
     else:
-        cluster = distributed.LocalCluster(
-            n_workers=workers or cores(),
-            threads_per_worker=1,
-            processes=True,
-            host="127.0.0.1",
-            dashboard_address="127.0.0.1:0",  # its HTTP server on a free port, never 8787 taken
-            worker_dashboard_address=None,
-            silence_logs=logging.ERROR,
-        )
+        from overcon_cli.design.parallel import sigint_ignored
+
+        with sigint_ignored():  # its worker processes leave Ctrl-C to this one
+            cluster = distributed.LocalCluster(
+                n_workers=workers or cores(),
+                threads_per_worker=1,
+                processes=True,
+                host="127.0.0.1",
+                dashboard_address="127.0.0.1:0",  # its HTTP server on a free port, never 8787 taken
+                worker_dashboard_address=None,
+                silence_logs=logging.ERROR,
+            )
         client = distributed.Client(cluster, set_as_default=False)
     engine = DaskEngine(client, cluster)
     try:

@@ -47,7 +47,14 @@ def _session_alive(sid):
 
 def _start(args, **kw):
     cmd = [sys.executable, "-m", "overcon_cli", *args]
-    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True, **kw)
+    return subprocess.Popen(
+        cmd,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        start_new_session=True,  # its own process group, as a terminal gives a command
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),  # even from a job ignoring it
+        **kw,
+    )
 
 
 def _nothing_left(proc):
@@ -64,13 +71,14 @@ VERIFY_ALL = ["--format", "jsonl", "verify", "--conditions", "all", "--include-u
 def test_ctrl_c_stops_a_parallel_verify_with_exit_130_and_no_worker_left():
     proc = _start(VERIFY_ALL)
     assert proc.stdout.readline()  # it has started and written a record
-    os.kill(proc.pid, signal.SIGINT)
+    os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C reaches the whole group: the workers too
     try:
-        proc.communicate(timeout=GUARD)
+        _, err = proc.communicate(timeout=GUARD)
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
     assert proc.returncode == 130
+    assert b"Traceback" not in err
     _nothing_left(proc)
 
 

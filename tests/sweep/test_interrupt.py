@@ -1,4 +1,5 @@
-"""Ctrl-C (SIGINT) and SIGTERM stop a sweep with every partition file that exists whole."""
+"""Ctrl-C (SIGINT to the process group, as a terminal sends it) and SIGTERM stop a sweep with every
+partition file that exists whole, no traceback from any worker, nothing left running."""
 
 import csv
 import json
@@ -7,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -17,6 +19,23 @@ pytestmark = pytest.mark.slow
 
 FAMILY, VARY = "bennett-spherical", ["alpha46=-170:170:200", "h=-1.2:1.2:100"]
 GUARD = 120.0  # seconds: a hang guard, not a speed check
+
+
+def _nothing_left(sid):
+    deadline = time.monotonic() + GUARD
+    while True:
+        alive = []
+        for d in Path("/proc").iterdir():
+            try:
+                fields = (d / "stat").read_text().rsplit(")", 1)[1].split() if d.name.isdigit() else []
+            except OSError:
+                continue
+            if fields and int(fields[3]) == sid and fields[0] != "Z":
+                alive.append(d.name)
+        if not alive:
+            return
+        assert time.monotonic() < deadline, f"left running: {alive}"
+        time.sleep(0.1)
 
 
 def _start(out, workers):
@@ -34,9 +53,12 @@ def _start(out, workers):
     ]
     for v in VARY:
         args += ["--vary", v]
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     return subprocess.Popen(
-        [*args, "--workers", workers], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env
+        [*args, "--workers", workers],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        start_new_session=True,  # its own process group, as a terminal gives a command
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),  # even from a job ignoring it
     )
 
 
@@ -52,11 +74,15 @@ def test_a_stopped_sweep_keeps_whole_partition_files(tmp_path, cat, sig, code, w
         assert proc.poll() is None, proc.communicate()
         assert time.monotonic() < deadline, "no partition written"
         time.sleep(0.02)
-    proc.send_signal(sig)
+    if sig == signal.SIGINT:
+        os.killpg(proc.pid, sig)  # Ctrl-C reaches the whole group: the workers too
+    else:
+        proc.send_signal(sig)
     _, err = proc.communicate(timeout=GUARD)
     assert proc.returncode == code, err
     assert b"Traceback" not in err and b"--resume" in err
     assert not list(out.glob(".*")), "a temporary file was left"
+    _nothing_left(proc.pid)
     spec = make_spec(cat, FAMILY, VARY, partition=5)
     assert json.loads((out / MANIFEST).read_text())["digest"] == spec.digest
     parts = sorted(out.glob("part-*.csv"))
