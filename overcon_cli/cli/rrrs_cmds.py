@@ -63,6 +63,7 @@ def _finite_tol(_: click.Context, __: click.Parameter, value: float) -> float:
     default=None,
     help="Plot joint angles and residual per file, at most 50 files (needs matplotlib).",
 )
+@options.jobs_option
 @common
 @accepts(*BATCH)
 def check_rrrs(
@@ -72,6 +73,7 @@ def check_rrrs(
     tol: float,
     table_out: str | None,
     plot_out: str | None,
+    n_jobs: int,
 ) -> None:
     """Numeric loop closure of RRRS linkages: mobile or not, motion range, family (Eqs. 7-26).
 
@@ -84,6 +86,7 @@ def check_rrrs(
     or an output could not be written; 3 internal error; 130 interrupted (Ctrl-C); 141 output
     cut short (broken pipe).
     """
+    from overcon_cli.design.parallel import crashed_check, pool_mapper
     from overcon_cli.design.rrrs_batch import CheckSettings, check_batch
     from overcon_cli.output import views
     from overcon_cli.output.render import progress
@@ -99,7 +102,8 @@ def check_rrrs(
     sink = _Sink(views.check_writer(st.fmt, sys.stdout, samples, tol, st.run_info()), table_out, plot_out)
     try:
         with progress(None, "checking") as bar:
-            for r in check_batch(files, settings, recursive=recursive, read_stdin=_read_stdin):
+            mapper = pool_mapper(n_jobs, crashed_check)
+            for r in check_batch(files, settings, recursive=recursive, read_stdin=_read_stdin, mapper=mapper):
                 sink.add(r)
                 bar.advance()
     finally:

@@ -26,9 +26,20 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 if TYPE_CHECKING:
     from overcon_cli.design.certification import Certification
+    from overcon_cli.design.rrrs_batch import Task
+    from overcon_cli.design.rrrs_check import CheckResult
     from overcon_cli.design.verification import Job
 
-__all__ = ["CHUNK", "WINDOW_PER_JOB", "certify_job", "ordered_map", "resolve_jobs", "sigint_ignored"]
+__all__ = [
+    "CHUNK",
+    "WINDOW_PER_JOB",
+    "certify_job",
+    "crashed_check",
+    "ordered_map",
+    "pool_mapper",
+    "resolve_jobs",
+    "sigint_ignored",
+]
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -198,3 +209,32 @@ def certify_job(context: tuple[int, int, dict[str, Any]], job: Job) -> Certifica
     shared by the jobs one process certifies (each worker fills its own copy)."""
     seed, trials, shapes = context
     return job.run(seed, trials, shapes)
+
+
+def _call(fn: Callable[[T], R], item: T) -> R:
+    return fn(item)
+
+
+def pool_mapper(
+    jobs: int, on_crash: Callable[[Any, str], Any] | None = None
+) -> Callable[[Callable[[T], R], Iterable[T]], Iterator[R]]:
+    """A ``mapper(function, items)`` shaped like ``map`` that runs on ``jobs`` worker processes
+    (:func:`ordered_map`, ``function`` sent once to each worker): results in input order.
+
+    >>> list(pool_mapper(1)(abs, [-1, 2, -3]))
+    [1, 2, 3]
+    """
+
+    def mapper(fn: Callable[[T], R], items: Iterable[T]) -> Iterator[R]:
+        return ordered_map(_call, fn, items, jobs, on_crash)
+
+    return mapper
+
+
+def crashed_check(task: Task, why: str) -> CheckResult:
+    """The ``check-rrrs`` result of an input whose worker process died while it was in flight."""
+    from overcon_cli.design.rrrs_check import CheckResult, display_path
+    from overcon_cli.model.errors import one_line
+
+    text = f"{one_line(display_path(task.source), 160)}: internal error: {why}; rerun with -j 1"
+    return CheckResult(file=task.source, error=one_line(text, 1000), internal=True)

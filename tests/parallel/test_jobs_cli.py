@@ -1,5 +1,5 @@
-"""``-j/--jobs`` of ``verify`` (and ``check-rrrs``): the same records in the same order, Ctrl-C
-(130) and a closed pipe (141) stop every worker, a bad value is exit 2."""
+"""``-j/--jobs`` of ``verify`` and ``check-rrrs``: the same records and messages in the same order,
+Ctrl-C (130) and a closed pipe (141) stop every worker, a bad value is exit 2."""
 
 import os
 import signal
@@ -24,8 +24,42 @@ def test_verify_with_two_jobs_writes_what_one_job_writes(runner):
     assert two.stdout == one.stdout and one.stdout.count("\n") >= 3
 
 
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = [str(ROOT / "examples" / n) for n in ("mobile.yaml", "rigid.yaml")]
+
+
+@pytest.mark.slow
+def test_check_rrrs_with_two_jobs_writes_what_one_job_writes(runner, tmp_path):
+    (tmp_path / "bad.yaml").write_text("a13: [1\n")
+    (tmp_path / "d").mkdir()
+    inputs = [
+        *EXAMPLES * 20,
+        str(tmp_path / "bad.yaml"),
+        str(tmp_path / "none.yaml"),
+        str(tmp_path / "d"),
+        "-",
+    ]
+    inputs += EXAMPLES * 5
+    stdin = (ROOT / "examples" / "mobile.yaml").read_text()
+    for fmt in ("jsonl", "csv", "junit"):
+        one = runner.invoke(cli, ["--format", fmt, "check-rrrs", "-j", "1", *inputs], input=stdin)
+        two = runner.invoke(cli, ["--format", fmt, "check-rrrs", "--jobs", "2", *inputs], input=stdin)
+        assert one.exit_code == two.exit_code == 2
+        assert two.stdout == one.stdout and two.stderr == one.stderr
+    assert one.stderr.count("error:") == 3
+
+
+def test_a_check_whose_worker_died_is_an_internal_error_of_that_input():
+    from overcon_cli.design.parallel import crashed_check
+    from overcon_cli.design.rrrs_batch import Task
+
+    r = crashed_check(Task("a.yaml"), "a worker process died (killed)")
+    assert r.internal and r.error.startswith("a.yaml: internal error: a worker process died")
+    assert "-j 1" in r.error and r.to_record()["error"] == r.error
+
+
 @pytest.mark.parametrize("value", ["0", "-2", "x", "1.5", ""])
-@pytest.mark.parametrize("command", [["verify", "sg-3"]])
+@pytest.mark.parametrize("command", [["verify", "sg-3"], ["check-rrrs", "examples/mobile.yaml"]])
 def test_a_bad_jobs_value_is_one_line_and_exit_2(runner, command, value):
     r = runner.invoke(cli, [*command, "-j", value])
     assert r.exit_code == 2
@@ -65,11 +99,14 @@ def _nothing_left(proc):
 
 
 VERIFY_ALL = ["--format", "jsonl", "verify", "--conditions", "all", "--include-uncertified", "-j", "2"]
+CHECK_MANY = ["--format", "jsonl", "check-rrrs", "-j", "2", *EXAMPLES * 3000]
+BATCHES = pytest.mark.parametrize("batch", [VERIFY_ALL, CHECK_MANY], ids=["verify", "check-rrrs"])
 
 
 @pytest.mark.slow
-def test_ctrl_c_stops_a_parallel_verify_with_exit_130_and_no_worker_left():
-    proc = _start(VERIFY_ALL)
+@BATCHES
+def test_ctrl_c_stops_a_parallel_batch_with_exit_130_and_no_worker_left(batch):
+    proc = _start(batch)
     assert proc.stdout.readline()  # it has started and written a record
     os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C reaches the whole group: the workers too
     try:
@@ -83,8 +120,9 @@ def test_ctrl_c_stops_a_parallel_verify_with_exit_130_and_no_worker_left():
 
 
 @pytest.mark.slow
-def test_a_closed_pipe_stops_a_parallel_verify_with_exit_141_and_no_worker_left():
-    proc = _start(VERIFY_ALL)
+@BATCHES
+def test_a_closed_pipe_stops_a_parallel_batch_with_exit_141_and_no_worker_left(batch):
+    proc = _start(batch)
     assert proc.stdout.readline()
     proc.stdout.close()
     try:
