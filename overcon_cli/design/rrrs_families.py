@@ -119,7 +119,10 @@ def holds(conds: Sequence[FamilyCondition], p: RRRSParams) -> bool:
     bool
         The same test that decides mobility: scale-free, unchanged by a frame shift.
     """
-    vals = _bounded_symbols(normalized(p))
+    return _holds(conds, _bounded_symbols(normalized(p)))
+
+
+def _holds(conds: Sequence[FamilyCondition], vals: Mapping[str, Bounded]) -> bool:
     return all(_as_bounded(c.formula.value(vals)).zero(IDENTITY_FACTOR) for c in conds)
 
 
@@ -129,17 +132,24 @@ def _as_bounded(v: Any) -> Bounded:
 
 def is_member(fam: RRRSFamily, p: RRRSParams) -> bool:
     """``p`` meets the family's conditions of genuine motion and none of its idle sub-families."""
-    return holds(fam.derived, p) and not any(holds(s, p) for s in fam.idle_if)
+    return _is_member(fam, _bounded_symbols(normalized(p)))
+
+
+def _is_member(fam: RRRSFamily, vals: Mapping[str, Bounded]) -> bool:
+    return _holds(fam.derived, vals) and not any(_holds(s, vals) for s in fam.idle_if)
 
 
 def member_of(catalog: FamilySource, p: RRRSParams) -> tuple[str, ...]:
-    """Ids of every family whose genuine-motion conditions hold for ``p``."""
-    return tuple(f.id for f in catalog.rrrs_families if is_member(f, p))
+    """Ids of every family whose genuine-motion conditions hold for ``p`` (its bounded symbols
+    formed once for all families)."""
+    vals = _bounded_symbols(normalized(p))
+    return tuple(f.id for f in catalog.rrrs_families if _is_member(f, vals))
 
 
 def printed_rows(catalog: FamilySource, p: RRRSParams) -> tuple[str, ...]:
     """Ids of the families whose Table 2 row, as printed, holds for ``p``."""
-    return tuple(f.id for f in catalog.rrrs_families if holds(f.published, p))
+    vals = _bounded_symbols(normalized(p))
+    return tuple(f.id for f in catalog.rrrs_families if _holds(f.published, vals))
 
 
 def _is_angle(key: str) -> bool:
