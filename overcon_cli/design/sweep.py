@@ -210,9 +210,15 @@ class SweepSpec:
 
 def _check_value(key: str, value: float, where: str) -> None:
     """The limits of ``synth-rrrs --set``: angles within one turn either way, lengths <= 1e12."""
+    from overcon_cli.design.rrrs_families import MAX_SETTING_ANGLE_DEG, MAX_SETTING_LENGTH
+
     angle = key.startswith("alpha") or key == "phi"
-    if abs(value) > (360.0 if angle else 1e12):
-        limit = "|angle| <= 360 degrees" if angle else "|length| <= 1e12"
+    if abs(value) > (MAX_SETTING_ANGLE_DEG if angle else MAX_SETTING_LENGTH):
+        limit = (
+            f"|angle| <= {MAX_SETTING_ANGLE_DEG:g} degrees"
+            if angle
+            else f"|length| <= {MAX_SETTING_LENGTH:g}"
+        )
         raise SweepSpecError(f"{where}: out of range ({limit})")
 
 
