@@ -19,6 +19,7 @@ and a fresh pool takes the rest.
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
@@ -143,6 +144,21 @@ def _stop(pool: Any) -> None:
         p.join(5)
 
 
+def _flip(on_crash: Callable[[T, str], R], why: str, item: T) -> R:
+    return on_crash(item, why)
+
+
+def _salvage(flying: deque[tuple[list[T], Any]], lost: Callable[[T], R]) -> list[R]:
+    """The results of the chunks in flight when the pool broke, in order: those that finished
+    keep theirs, the others get ``lost(item)``; ``flying`` is emptied."""
+    out: list[R] = []
+    while flying:
+        batch, fut = flying.popleft()
+        done = fut is not None and fut.done() and not fut.cancelled() and fut.exception() is None
+        out.extend(fut.result() if done else [lost(x) for x in batch])
+    return out
+
+
 def ordered_map(
     fn: Callable[[C, T], R],
     context: C,
@@ -194,11 +210,9 @@ def ordered_map(
                 if on_crash is None:
                     raise
                 why = f"a worker process died ({exc})"
-                lost = [b for b, _ in flying]
-                flying.clear()
+                results = _salvage(flying, functools.partial(_flip, on_crash, why))
                 _stop(pool)
                 pool = _pool(jobs, context, fn.__module__)
-                results = [on_crash(x, why) for b in lost for x in b]
             yield from results
     finally:
         _stop(pool)

@@ -57,10 +57,9 @@ def test_a_dead_worker_costs_only_the_items_in_flight():
     )
     assert len(got) == 100
     assert got[37] == ("lost", 37, True)
-    kept = [g for g in got if not isinstance(g, tuple)]
-    assert kept == [i for i in range(100) if got[i] == i]
-    assert len(kept) >= 100 - 2 * WINDOW_PER_JOB * CHUNK  # at most one window lost
-    assert got[:CHUNK] == list(range(CHUNK))
+    lost = [i for i, g in enumerate(got) if g != i]
+    assert all(got[i] == ("lost", i, True) for i in lost)  # the others are their own results
+    assert len(lost) <= 2 * WINDOW_PER_JOB * CHUNK  # at most the window that was in flight
 
 
 def test_without_on_crash_a_dead_worker_ends_the_map():
