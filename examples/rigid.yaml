@@ -1,4 +1,5 @@
-# The same linkage as mobile.yaml with its parameters rounded to two decimals:
+# mobile.yaml with a46 rounded to two decimals and a68, xc, yc, zc moved off the family by 0.03 to 0.14
+# (every other parameter as in mobile.yaml):
 # `overcon check-rrrs examples/rigid.yaml` -> rigid, it closes only at two input angles.
 name: eq26-rounded
 a13: 0.3

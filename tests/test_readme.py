@@ -81,3 +81,36 @@ def test_the_published_row_is_the_catalogs_reference(cat):
     cells = [int(c) for c in _table_row("published in Table 7")]
     ref = {e.mobility: e.count for e in cat.published_counts if e.table == 7}
     assert cells[:4] == [ref[m] for m in (2, 3, 4, 5)] and cells[4] == sum(cells[:4])
+
+
+def _rigid_vs_mobile() -> str:
+    """What examples/rigid.yaml is, computed from the two files."""
+    mob, rig = (
+        yaml.safe_load((ROOT / "examples" / n).read_text(encoding="utf-8"))
+        for n in ("mobile.yaml", "rigid.yaml")
+    )
+    keys = [k for k in mob if k != "name"]
+    assert set(keys) == {k for k in rig if k != "name"}
+    same = [k for k in keys if rig[k] == mob[k]]
+    rounded = [k for k in keys if k not in same and rig[k] == round(mob[k], 2)]
+    moved = [k for k in keys if k not in same and k not in rounded]
+    assert all(round(mob[k], 2) == mob[k] for k in same)  # written with two decimals already
+    gaps = [abs(rig[k] - mob[k]) for k in moved]
+    return (
+        f"mobile.yaml with {', '.join(rounded)} rounded to two decimals and {', '.join(moved)} moved off "
+        f"the family by {min(gaps):.2f} to {max(gaps):.2f}"
+    )
+
+
+def test_every_sentence_about_rigid_yaml_says_what_it_is():
+    """rigid.yaml is not mobile.yaml rounded (a68, xc, yc, zc differ beyond rounding): each place
+    that describes it uses the description computed from the two files."""
+    what = _rigid_vs_mobile()
+    assert (
+        what
+        == "mobile.yaml with a46 rounded to two decimals and a68, xc, yc, zc moved off the family by 0.03 to 0.14"
+    )
+    for path in ("README.md", "docs/rrrs.md", "examples/rigid.yaml"):
+        text = " ".join((ROOT / path).read_text(encoding="utf-8").replace("#", " ").split())
+        assert what in text, path
+        assert "rounded to two decimals:" not in text.replace(what, ""), path

@@ -21,10 +21,10 @@ import math
 from collections.abc import Mapping
 from typing import IO, TYPE_CHECKING, Any
 
-from overcon_cli.output.latex import latex_cell, latex_text
+from overcon_cli.output.latex import PREAMBLE, latex_table
 
 if TYPE_CHECKING:
-    from overcon_cli.output.report import Report, Table
+    from overcon_cli.output.report import Report
 
 __all__ = [
     "REPORT_FORMATS",
@@ -88,31 +88,11 @@ def write_markdown(report: Report, out: IO[str]) -> None:
         out.write(f"> {_md(line)}\n")
 
 
-def _latex_table(t: Table) -> str:
-    spec = "".join("r" if c.justify == "right" else "l" for c in t.columns)
-    lines = [
-        "\\begin{table}[ht]",
-        "\\centering",
-        f"\\caption{{{latex_text(t.title)}}}",
-        f"\\begin{{tabular}}{{{spec}}}",
-        "\\toprule",
-        " & ".join(latex_text(c.header) for c in t.columns) + " \\\\",
-        "\\midrule",
-    ]
-    for row in t.cells():
-        lines.append(" & ".join(latex_cell(x, c.kind) for x, c in zip(row, t.columns, strict=True)) + " \\\\")
-    lines += ["\\bottomrule", "\\end{tabular}"]
-    if t.caption:
-        lines.append(f"\\par\\smallskip{{\\footnotesize {latex_text(t.caption)}}}")
-    lines.append("\\end{table}")
-    return "\n".join(lines) + "\n"
-
-
 def write_latex(report: Report, out: IO[str]) -> None:
-    """Each table as a LaTeX ``table`` with booktabs rules (``\\usepackage{booktabs}``)."""
-    out.write("% overcon output; needs \\usepackage{booktabs}\n")
+    """Each table as a LaTeX ``table`` of the text width (:func:`~overcon_cli.output.latex.latex_table`)."""
+    out.write(f"% overcon output; needs \\usepackage{{{','.join(PREAMBLE)}}}\n")
     for t in report.tables:
-        out.write(_latex_table(t) + "\n")
+        out.write(latex_table(t) + "\n")
     for line in report.notes:
         out.write(f"% {line}\n")
 

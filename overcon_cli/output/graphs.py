@@ -1,10 +1,15 @@
 """Kinematic-chain graphs written and read with networkx's own formats (GraphML, GML, JSON),
 and as Graphviz DOT.
 
-Links are nodes, joints are edges carrying ``joint`` (its number), ``kind`` (P, S, T, L, or R and
-SPH for an RRRS linkage's hinges and ball) and ``block``; nodes carry ``role`` (ee, ground, link)
-and ``junction``; graph attributes carry the id, mobility, ee link and conditions. Values that
-are lists become ``"; "``-joined strings, since GraphML and GML hold only scalars.
+Links are nodes, joints are edges carrying ``joint`` (its number), ``joint_type`` (what the joint
+is: ``revolute``, or ``spherical`` for an RRRS linkage's ball), ``kind`` and ``block``. ``kind`` is
+not a joint type but the axis condition of the joint's block: ``P`` parallel axes, ``S`` axes
+through one point (a spherical *block* of revolute joints), ``T`` skew-perpendicular axes, ``L``
+Bennett-type axes; ``R`` and ``SPH`` tag an RRRS linkage's hinges and ball. Nodes carry ``role``
+(ee, ground, link) and ``junction``; graph attributes carry the id (also as the data attribute
+``subject_id``, since ``networkx.read_graphml`` drops the ``<graph id>``), mobility, ee link and
+conditions. Values that are lists become ``"; "``-joined strings, since GraphML and GML hold only
+scalars.
 
 >>> from overcon_cli.model.chain import is_isomorphic, loop_graph
 >>> from overcon_cli.model.loop import Loop
@@ -25,6 +30,8 @@ from overcon_cli.model.errors import OutputError
 
 __all__ = [
     "GRAPH_FORMATS",
+    "JOINT_TYPES",
+    "exported",
     "from_json",
     "graph_text",
     "read_graph",
@@ -100,8 +107,34 @@ def to_dot(g: nx.Graph) -> str:
     return "\n".join(lines) + "\n"
 
 
+JOINT_TYPES = {"SPH": "spherical"}
+"""``joint_type`` of an edge by its ``kind``; every other joint is ``revolute``."""
+
+
+def exported(g: nx.Graph) -> nx.Graph:
+    """A copy of ``g`` as it is written: every edge with its ``joint_type``, the id also as
+    ``subject_id`` (a graph data attribute that every reader keeps).
+
+    Examples
+    --------
+    >>> from overcon_cli.model.chain import loop_graph
+    >>> from overcon_cli.model.loop import Loop
+    >>> h = exported(loop_graph(Loop.of(("P", 3), ("S", 3)), {"id": "x"}))
+    >>> h.graph["subject_id"], {d["joint_type"] for _, _, d in h.edges(data=True)}
+    ('x', {'revolute'})
+    """
+    h = g.copy()
+    if "id" in h.graph:
+        h.graph["subject_id"] = h.graph["id"]
+    for _, _, d in h.edges(data=True):
+        d["joint_type"] = JOINT_TYPES.get(str(d.get("kind")), "revolute")
+    return h
+
+
 def graph_text(g: nx.Graph, fmt: str) -> str:
-    """The text of ``g`` in ``graphml``, ``gml``, ``json`` or ``dot`` (networkx's own writers)."""
+    """The text of ``g`` (as :func:`exported` makes it) in ``graphml``, ``gml``, ``json`` or ``dot``
+    (networkx's own writers)."""
+    g = exported(g)
     if fmt == "graphml":
         return "\n".join(nx.generate_graphml(scalar_graph(g), prettyprint=True)) + "\n"
     if fmt == "gml":

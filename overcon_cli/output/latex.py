@@ -13,8 +13,12 @@ becomes ``\\bullet``.
 from __future__ import annotations
 
 import re
+from typing import TYPE_CHECKING
 
-__all__ = ["latex_cell", "latex_conditions", "latex_notation", "latex_text"]
+if TYPE_CHECKING:
+    from overcon_cli.output.report import Column, Table
+
+__all__ = ["PREAMBLE", "latex_cell", "latex_conditions", "latex_notation", "latex_table", "latex_text"]
 
 _SYM = re.compile(r"(Sα|Cα|α|a|d)(\d+(?:,\d+)?)")
 _SYM_TEX = {"Sα": r"S\alpha", "Cα": r"C\alpha", "α": r"\alpha", "a": "a", "d": "d"}
@@ -31,7 +35,28 @@ _SPECIAL = {
     "~": r"\textasciitilde{}",
     "^": r"\textasciicircum{}",
 }
-_MATH = {"α": r"$\alpha$", "π": r"$\pi$", "⊥": r"$\perp$", "•": r"$\bullet$", "²": r"$^2$", "±": r"$\pm$"}
+_MATH = {
+    "α": r"$\alpha$",
+    "π": r"$\pi$",
+    "⊥": r"$\perp$",
+    "•": r"$\bullet$",
+    "²": r"$^2$",
+    "±": r"$\pm$",
+    "·": r"$\cdot$",
+    "√": r"$\surd$",
+    "≡": r"$\equiv$",
+    "−": "-",
+}
+_MATH_IN = {
+    "π": r"\pi ",
+    "²": "^2",
+    "±": r"\pm ",
+    "%": r"\%",
+    "·": r"\cdot ",
+    "√": r"\surd ",
+    "≡": r"\equiv ",
+    "−": "-",
+}
 _OVER = "\u0305"
 
 
@@ -92,7 +117,7 @@ def latex_conditions(text: str) -> str:
     items = []
     for item in text.split("; "):
         body = _SYM.sub(lambda m: f"{_SYM_TEX[m.group(1)]}_{{{m.group(2)}}}", item)
-        body = body.replace("π", r"\pi").replace("²", "^2").replace("±", r"\pm").replace("%", r"\%")
+        body = "".join(_MATH_IN.get(ch, ch) for ch in body)
         items.append(f"${body}$")
     return "; ".join(items)
 
@@ -104,3 +129,58 @@ def latex_cell(text: str, kind: str) -> str:
     if kind == "conditions" and text:
         return latex_conditions(text)
     return latex_text(text).replace("\n", " ")
+
+
+PREAMBLE = ("booktabs", "tabularx", "array")
+"""The packages a table needs (``\\usepackage{booktabs,tabularx,array}``)."""
+WIDE = 24
+"""A column whose longest cell or header has more characters than this wraps (an ``X`` column)."""
+
+
+def _wraps(c: Column, cells: list[str]) -> bool:
+    return c.wrap != "never" or c.kind == "conditions" or max(map(len, [c.header, *cells])) > WIDE
+
+
+def latex_table(t: Table) -> str:
+    r"""A table that fits the text width: ``tabularx`` of ``\linewidth``, wide columns wrapping.
+
+    Columns of short values (ids, numbers) keep their natural width; a column that may wrap, holds
+    conditions, or has a cell longer than :data:`WIDE` characters becomes a ragged-right ``X``
+    column that shares what is left of the line. Needs the packages of :data:`PREAMBLE`.
+
+    Examples
+    --------
+    >>> from overcon_cli.output.report import Column, Table
+    >>> t = Table("T", [Column("id"), Column("note", wrap="words")], [["a", "x " * 40]])
+    >>> latex_table(t).splitlines()[3]
+    '\\begin{tabularx}{\\linewidth}{l>{\\raggedright\\arraybackslash}X}'
+    """
+    rows = t.cells()
+    spec = ""
+    for k, c in enumerate(t.columns):
+        if _wraps(c, [r[k] for r in rows]):
+            spec += (
+                r">{\raggedleft\arraybackslash}X"
+                if c.justify == "right"
+                else r">{\raggedright\arraybackslash}X"
+            )
+        else:
+            spec += "r" if c.justify == "right" else "l"
+    if "X" not in spec:  # tabularx needs one X column; the last one takes the slack
+        spec = spec[:-1] + r">{\raggedright\arraybackslash}X"
+    lines = [
+        "\\begin{table}[ht]",
+        "\\centering\\footnotesize\\setlength{\\tabcolsep}{3pt}",
+        f"\\caption{{{latex_text(t.title)}}}",
+        f"\\begin{{tabularx}}{{\\linewidth}}{{{spec}}}",
+        "\\toprule",
+        " & ".join(latex_text(c.header) for c in t.columns) + " \\\\",
+        "\\midrule",
+    ]
+    for row in rows:
+        lines.append(" & ".join(latex_cell(x, c.kind) for x, c in zip(row, t.columns, strict=True)) + " \\\\")
+    lines += ["\\bottomrule", "\\end{tabularx}"]
+    if t.caption:
+        lines.append(f"\\par\\smallskip{{\\footnotesize {latex_text(t.caption)}}}")
+    lines.append("\\end{table}")
+    return "\n".join(lines) + "\n"

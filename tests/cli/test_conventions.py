@@ -251,3 +251,18 @@ def test_a_cache_that_cannot_be_written_is_said_once(runner, tmp_path, monkeypat
     res = runner.invoke(cli, ["enumerate", "--mobility", "2"])
     assert res.exit_code == 0 and res.stderr.count("certificates not cached") == 1
     assert runner.invoke(cli, ["-q", "enumerate", "--mobility", "2"]).stderr == ""
+
+
+def test_mobility_says_why_eq28_and_eq33_differ(runner):
+    """--dofs 1,1,1,1,1,1 --ee-joints 5 shows M (Eq. 28) = 1 and M (Eq. 33) = 5: a remark says
+    which chain each describes, computed (the bonded loop of 10 joints has Eq. 28 mobility 5)."""
+    args = ["mobility", "--lambda", "5", "--dofs", "1,1,1,1,1,1", "--ee-joints", "5"]
+    res = runner.invoke(cli, args)
+    assert res.exit_code == 0
+    assert "a loop of 10 joints, whose Eq. 28 mobility is (d - 6) L + 10 = 5" in " ".join(res.stdout.split())
+    rec = json.loads(runner.invoke(cli, ["--format", "json", *args]).stdout)
+    assert rec["mobility"] == 1 and rec["bonding_mobility"] == 5 and "different chains" in rec["remark"]
+    alone = json.loads(
+        runner.invoke(cli, ["--format", "json", "mobility", "--lambda", "5", "--dofs", "1,1,1,1,1"]).stdout
+    )
+    assert "remark" not in alone

@@ -109,3 +109,33 @@ def test_errors_are_output_errors(tmp_path: Path) -> None:
     with pytest.raises(OutputError):
         read_graph("dot", tmp_path / "none.dot")
     assert set(GRAPH_FORMATS) == {"graphml", "gml", "json", "dot"}
+
+
+@pytest.mark.parametrize("ident", ["sg2-M4-P4S5-e1", "ex-9.1"])
+def test_plain_networkx_read_graphml_keeps_the_id_and_every_joint_is_revolute(
+    cat, tmp_path: Path, ident: str
+) -> None:
+    """A user's ``networkx.read_graphml`` (not our reader) drops ``<graph id>``: the id is a graph
+    data attribute too; each edge says ``joint_type: revolute`` beside its block's axis condition."""
+    import networkx as nx
+
+    s = resolve(cat, ident)
+    f = tmp_path / "g.graphml"
+    write_graph(s.graph(s.default_ground() or s.n), "graphml", f)
+    h = nx.read_graphml(f, node_type=int)
+    assert h.graph["subject_id"] == ident
+    assert {d["joint_type"] for _, _, d in h.edges(data=True)} == {"revolute"}
+    assert {d["kind"] for _, _, d in h.edges(data=True)} <= {"P", "S", "T", "L"}
+
+
+def test_an_rrrs_graph_has_revolute_hinges_and_a_spherical_ball(tmp_path: Path) -> None:
+    import networkx as nx
+
+    f = tmp_path / "r.graphml"
+    write_graph(rrrs_graph("g"), "graphml", f)
+    h = nx.read_graphml(f)
+    assert {d["kind"]: d["joint_type"] for _, _, d in h.edges(data=True)} == {
+        "R": "revolute",
+        "SPH": "spherical",
+    }
+    assert h.graph["subject_id"] == "g"

@@ -150,7 +150,7 @@ def test_mobile_rrrs_follows(cat, tmp_path) -> None:
 
 @pytest.mark.parametrize("which", ["generic", "examples/rigid.yaml"])
 def test_rigid_rrrs_cannot_follow_closed(cat, tmp_path, which: str) -> None:
-    # examples/rigid.yaml is mobile.yaml rounded to two decimals: nearly mobile, the hard case
+    # examples/rigid.yaml is mobile.yaml moved off its family by a few hundredths: nearly mobile, the hard case
     s = _rrrs(tmp_path, RIGID, cat) if which == "generic" else resolve(cat, str(ROOT / which))
     assert isinstance(s, RRRSSubject)
     assert s.closure.verdict == "rigid" and not s.moving
