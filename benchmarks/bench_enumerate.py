@@ -17,7 +17,7 @@ import tempfile
 import time
 
 from overcon_cli.data.catalog import load_catalog
-from overcon_cli.design.certified import build_catalogue
+from overcon_cli.design.certified import certify_all
 from overcon_cli.design.enumeration import enumerate_bondings
 
 
@@ -45,15 +45,15 @@ def main() -> None:
     t_load = time.perf_counter() - t0
     res = enumerate_bondings(cat)
     rule = _runs(lambda: enumerate_bondings(cat), 5)
-    cold = _runs(lambda: build_catalogue(enumerate_bondings(cat), use_cache=False), 1)
+    cold = _runs(lambda: certify_all(enumerate_bondings(cat), use_cache=False), 1)
     with tempfile.TemporaryDirectory() as d:
         env = {**os.environ, "OVERCON_CACHE_DIR": d}
         os.environ["OVERCON_CACHE_DIR"] = d
-        build_catalogue(enumerate_bondings(cat), digest=cat.digest)  # fill the cache
-        warm = _runs(lambda: build_catalogue(enumerate_bondings(cat), digest=cat.digest), 5)
+        certify_all(enumerate_bondings(cat))  # fill the cache
+        warm = _runs(lambda: certify_all(enumerate_bondings(cat)), 5)
         helps = _process(["--help"], env, 5)
         cli_warm = _process(["enumerate", "--conditions", "all", "--format", "json"], env, 3)
-    listed = build_catalogue(res, use_cache=False).listed()
+    listed = certify_all(res, use_cache=False).listed()
     print(f"catalog load (first): {t_load * 1000:.1f} ms")
     print(f"rule: {res.candidates} candidates -> {res.total} distinct bondings; rejected {res.rejected}")
     print(f"  enumeration by rule: median {statistics.median(rule) * 1000:.1f} ms (target < 500 ms)")

@@ -4,9 +4,10 @@
 # degenerate cases); `idle_if` lists sub-families on which the closure holds but some hinge is
 # locked (idle motion). A linkage is a member when every `derived` condition holds and no
 # `idle_if` set does. Each condition is "lhs = rhs" (polynomial: + - * and integer powers) with the
-# length dimension `dim` of its residual. Names: a13 a24 a35 a46 a57 a68, zc, h = zc - a13,
-# R = sqrt(xc^2 + yc^2), S24 C24 S46 C46. `keys` are what `synth-rrrs --set` may set (angles in
-# degrees), `defaults` a genuinely mobile member. The derivation: docs/rrrs.md.
+# length dimension `dim` of its residual. Names (overcon_cli.model.rrrs.SYMBOLS): a13 a24 a35 a46
+# a57 a68, zc, h = zc - a13, R = sqrt(xc^2 + yc^2), S24 C24 S46 C46. `keys` are what
+# `synth-rrrs --set` may set (angles in degrees), `defaults` a genuinely mobile member. The
+# derivation: docs/rrrs.md.
 kind: rrrs_families
 entries:
 - id: bennett-spherical

@@ -71,10 +71,10 @@ def cat():
 @pytest.fixture(scope="session")
 def catalogue(cat):
     """Every candidate of the rule, certified once for the session."""
-    from overcon_cli.design.certified import build_catalogue
+    from overcon_cli.design.certified import certify_all
     from overcon_cli.design.enumeration import enumerate_bondings
 
-    return build_catalogue(enumerate_bondings(cat), digest=cat.digest)
+    return certify_all(enumerate_bondings(cat))
 
 
 @pytest.fixture

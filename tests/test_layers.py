@@ -1,7 +1,9 @@
 """The import picture reads top-down: no module imports from a layer above its own.
 
 Layers, top to bottom: cli, output, design, data, kinematics, model. Only the command line imports
-click; only ``output/render.py`` and the command line import rich.
+click; only ``output/render.py`` and the command line import rich. Inside ``model/`` the modules
+have an order too (:data:`MODEL_ORDER`): each imports only modules before it, so the value
+objects (``loop``) import nothing that consumes them. ``data/`` depends on ``model/`` only.
 """
 
 import ast
@@ -11,6 +13,7 @@ import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "overcon_cli"
 LAYERS = ["model", "kinematics", "data", "design", "output", "cli"]
+MODEL_ORDER = ["errors", "types", "loop", "notation", "conditions", "chain", "mobility", "rrrs"]
 
 
 def _imports(path: Path) -> set[str]:
@@ -94,8 +97,22 @@ def test_numeric_builds_only_on_se3():
     assert mods <= {"overcon_cli.kinematics.se3"}, mods
 
 
-@pytest.mark.parametrize("name", ["params", "safe_yaml", "files", "yaml_scalars"])
-def test_the_readers_of_users_files_depend_only_on_the_model(name):
-    for mod in _imports(PKG / "data" / f"{name}.py"):
-        layer = _layer(mod)
-        assert layer in (None, "model", "data"), f"data/{name} imports {mod}"
+def _model_modules(path: Path) -> set[str]:
+    return {m.split(".")[2] for m in _imports(path) if m.startswith("overcon_cli.model.")}
+
+
+def test_every_model_module_has_a_place_in_the_order():
+    assert sorted(p.stem for p in (PKG / "model").glob("*.py") if p.stem != "__init__") == sorted(MODEL_ORDER)
+
+
+@pytest.mark.parametrize("name", MODEL_ORDER)
+def test_a_model_module_imports_only_earlier_ones(name):
+    earlier = set(MODEL_ORDER[: MODEL_ORDER.index(name)])
+    later = _model_modules(PKG / "model" / f"{name}.py") - earlier
+    assert not later, f"model/{name}.py imports {sorted(later)}, which come after it in {MODEL_ORDER}"
+
+
+@pytest.mark.parametrize("path", sorted((PKG / "data").rglob("*.py")), ids=lambda p: p.name)
+def test_data_depends_on_model_only(path):
+    for mod in _imports(path):
+        assert _layer(mod) in (None, "model", "data"), f"data/{path.name} imports {mod}"

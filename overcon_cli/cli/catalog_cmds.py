@@ -48,10 +48,11 @@ def catalog_show(entry_id: str) -> None:
 @accepts(*REPORT)
 def catalog_validate() -> None:
     """Load and check the catalog; exit 0 when valid, 2 with the first problem otherwise."""
+    from overcon_cli.design.supported import check_supported
     from overcon_cli.output import views
 
     st = state()
-    st.emit(views.catalog_validation(st.catalog()))
+    st.emit(views.catalog_validation(check_supported(st.catalog())))
 
 
 @click.command("show", short_help="Show a bonding or any catalog entry by its id.")

@@ -96,7 +96,7 @@ def enumerate_cmd(
     certified numerically (mobility n - 5 along >= 1 rad, no locked joint). Exit 0, or 1 with
     --compare-paper when a computed count differs from the published one.
     """
-    from overcon_cli.design.certified import build_catalogue
+    from overcon_cli.design.certified import certify_all
     from overcon_cli.design.compare import compare_with_paper, published_classes
     from overcon_cli.design.enumeration import enumerate_bondings
     from overcon_cli.design.verification import matches
@@ -108,9 +108,8 @@ def enumerate_cmd(
     classes = options.classes(conditions)
     full = enumerate_bondings(cat, options.mobilities(mob), classes)
     with progress(full.total, "certifying") as bar:
-        catalogue = build_catalogue(
+        catalogue = certify_all(
             full,
-            digest=cat.digest,
             use_cache=not no_cache,
             progress=bar.advance,
             measure_uncovered=include_uncertified,

@@ -8,11 +8,14 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Callable, Sequence
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import click
 
 from overcon_cli.cli.state import state
+
+if TYPE_CHECKING:
+    from overcon_cli.model.types import ConditionClass
 
 __all__ = [
     "FORMATS",
@@ -253,9 +256,11 @@ def mobilities(value: str) -> list[int] | None:
     return None if value == "all" else [int(value)]
 
 
-def classes(value: str) -> tuple[str, ...] | None:
+def classes(value: str) -> tuple[ConditionClass, ...] | None:
     """``all`` -> None (every class), else the one class."""
-    return None if value == "all" else (value,)
+    from overcon_cli.model.types import CLASSES, one_of
+
+    return None if value == "all" else (one_of(value, CLASSES, "class"),)
 
 
 def complete_ids(ctx: click.Context, param: click.Parameter, incomplete: str) -> list[Any]:

@@ -29,9 +29,9 @@ class State:
     def catalog(self) -> Catalog:
         """The catalog in use (loaded once)."""
         if self._catalog is None:
-            from overcon_cli.data.catalog import load_catalog
+            from overcon_cli.design.supported import load_supported
 
-            self._catalog = load_catalog(self.catalog_path)
+            self._catalog = load_supported(self.catalog_path)
             where = self.catalog_path if self.catalog_path is not None else "the packaged catalog"
             self.log(f"catalog {self._catalog.digest} from {where}")
         return self._catalog

@@ -47,41 +47,61 @@ _BIN: dict[type[ast.operator], Callable[[float, float], float]] = {
 }
 
 
+def _check_call(node: ast.Call) -> None:
+    fn = node.func
+    if not (isinstance(fn, ast.Name) and fn.id in _FUNCS):
+        raise ValueError("only sqrt, sin, cos, tan and abs may be called")
+    if len(node.args) != 1 or node.keywords:
+        raise ValueError(f"{fn.id} takes exactly one argument")
+
+
+def _check_binop(node: ast.BinOp) -> None:
+    if type(node.op) not in _BIN:
+        raise ValueError(f"operator {type(node.op).__name__} not allowed")
+    if isinstance(node.op, ast.Pow):
+        e = node.right
+        if isinstance(e, ast.UnaryOp) and isinstance(e.op, ast.USub):
+            e = e.operand
+        if not (isinstance(e, ast.Constant) and type(e.value) is int and abs(e.value) <= 4):
+            raise ValueError("a power needs a constant integer exponent between -4 and 4")
+
+
+def _check_constant(node: ast.Constant) -> None:
+    v = node.value
+    if not isinstance(v, (int, float)) or isinstance(v, bool) or not abs(v) <= MAX_CONSTANT:
+        raise ValueError(f"only numeric constants up to {MAX_CONSTANT:g} are allowed")
+
+
+def _check_unary(node: ast.UnaryOp) -> None:
+    if not isinstance(node.op, (ast.USub, ast.UAdd)):
+        raise ValueError(f"operator {type(node.op).__name__} not allowed")
+
+
+_CHECKS: dict[type[ast.AST], Callable[[Any], None]] = {
+    ast.Call: _check_call,
+    ast.BinOp: _check_binop,
+    ast.Constant: _check_constant,
+    ast.UnaryOp: _check_unary,
+}
+_INERT = (ast.Expression, ast.Load, ast.Name, ast.operator, ast.unaryop)
+
+
 def _check(tree: ast.Expression, allowed: frozenset[str]) -> frozenset[str]:
-    names: set[str] = set()
+    """The names ``tree`` uses; ``ValueError`` for anything outside the formula language."""
     nodes = list(ast.walk(tree))
     if len(nodes) > MAX_NODES:
         raise ValueError(f"formula too long ({len(nodes)} syntax nodes, at most {MAX_NODES})")
+    names: set[str] = set()
     for node in nodes:
-        if isinstance(node, ast.Call):
-            fn = node.func
-            if not (isinstance(fn, ast.Name) and fn.id in _FUNCS):
-                raise ValueError("only sqrt, sin, cos, tan and abs may be called")
-            if len(node.args) != 1 or node.keywords:
-                raise ValueError(f"{fn.id} takes exactly one argument")
+        check = _CHECKS.get(type(node))
+        if check is not None:
+            check(node)
         elif isinstance(node, ast.Name):
             if node.id not in _FUNCS and node.id not in allowed:
                 raise ValueError(f"unknown name {node.id!r}")
             if node.id not in _FUNCS:
                 names.add(node.id)
-        elif isinstance(node, ast.BinOp):
-            if type(node.op) not in _BIN:
-                raise ValueError(f"operator {type(node.op).__name__} not allowed")
-            if isinstance(node.op, ast.Pow):
-                e = node.right
-                if isinstance(e, ast.UnaryOp) and isinstance(e.op, ast.USub):
-                    e = e.operand
-                ok = isinstance(e, ast.Constant) and type(e.value) is int and abs(e.value) <= 4
-                if not ok:
-                    raise ValueError("a power needs a constant integer exponent between -4 and 4")
-        elif isinstance(node, ast.Constant):
-            v = node.value
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not abs(v) <= MAX_CONSTANT:
-                raise ValueError(f"only numeric constants up to {MAX_CONSTANT:g} are allowed")
-        elif isinstance(node, ast.UnaryOp):
-            if not isinstance(node.op, (ast.USub, ast.UAdd)):
-                raise ValueError(f"operator {type(node.op).__name__} not allowed")
-        elif not isinstance(node, (ast.Expression, ast.Load, ast.operator, ast.unaryop)):
+        elif not isinstance(node, _INERT):
             raise ValueError(f"{type(node).__name__} not allowed")
     return frozenset(names)
 

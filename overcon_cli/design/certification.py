@@ -40,15 +40,13 @@ if TYPE_CHECKING:
     from overcon_cli.model.loop import Loop
 
 __all__ = [
-    "ENGINE",
     "Certification",
     "GroundChoice",
+    "Shape",
     "certify_bonding",
     "certify_loop",
     "stable_hash",
 ]
-
-ENGINE = "cert-3"  # bump when the certification changes, so cached results are not reused
 
 
 def stable_hash(text: str) -> int:
@@ -189,10 +187,10 @@ class Certification:
     relation: str | None
     certified: bool
     reason: str
-    certificate: Mapping[str, Any] = field(hash=False)
-    witness: Mapping[str, Any] = field(hash=False)
+    certificate: Mapping[str, Any] = field(hash=False, repr=False)
+    witness: Mapping[str, Any] = field(hash=False, repr=False)
     ee_dof: int | None
-    ground_choices: tuple[GroundChoice, ...]
+    ground_choices: tuple[GroundChoice, ...] = field(repr=False)
     seed: int
     trials: int
 
@@ -261,8 +259,10 @@ class Certification:
 
 
 @dataclass
-class _Shape:
-    """The geometry and certificate shared by every bonding of one loop shape and relation."""
+class Shape:
+    """The geometry and certificate shared by every bonding of one loop shape and relation
+    (bondings that differ only in the end-effector link share it; see ``shapes`` of
+    :func:`certify_loop`)."""
 
     points: Array
     dirs: Array
@@ -274,9 +274,9 @@ def _shape_key(loop: Loop) -> str:
     return loop.junction + ":" + "".join(f"{b.kind}{b.size}" for b in loop.blocks)
 
 
-def _measure_shape(loop: Loop, expected: int, seed: int, trials: int) -> _Shape:
+def _measure_shape(loop: Loop, expected: int, seed: int, trials: int) -> Shape:
     relation = loop.junction
-    first: _Shape | None = None
+    first: Shape | None = None
     for t in range(trials):
         rng = np.random.default_rng([seed, stable_hash(_shape_key(loop)), t])
         pts, dirs = build(loop, relation, rng)
@@ -284,7 +284,7 @@ def _measure_shape(loop: Loop, expected: int, seed: int, trials: int) -> _Shape:
         configs: list[Sequence[float]] = [np.zeros(loop.n).tolist()]
         if cert.paths:
             configs += [list(s) for s in cert.paths[0].samples]
-        shape = _Shape(pts, dirs, cert, configs)
+        shape = Shape(pts, dirs, cert, configs)
         if first is None:
             first = shape
         if not cert.certified:
@@ -306,7 +306,7 @@ def _uncovered_reason(loop: Loop, expected: int, cert: Certificate | None) -> st
     )
 
 
-def _grounds(loop: Loop, shape: _Shape) -> tuple[GroundChoice, ...]:
+def _grounds(loop: Loop, shape: Shape) -> tuple[GroundChoice, ...]:
     if loop.ee_link is None:
         return ()
     ee = loop.ee_link
@@ -333,7 +333,7 @@ def certify_loop(
     expected: int,
     seed: int = 0,
     trials: int = 1,
-    shapes: dict[str, _Shape] | None = None,
+    shapes: dict[str, Shape] | None = None,
     measure_uncovered: bool = True,
     structure: bool = False,
 ) -> Certification:
@@ -400,7 +400,7 @@ def certify_bonding(
     b: Bonding,
     seed: int = 0,
     trials: int = 1,
-    shapes: dict[str, _Shape] | None = None,
+    shapes: dict[str, Shape] | None = None,
     measure_uncovered: bool = True,
 ) -> Certification:
     """Certify a bonding: its loop must have mobility M (see :func:`certify_loop`).

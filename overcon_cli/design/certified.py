@@ -1,33 +1,129 @@
-"""The certified catalogue: every candidate bonding certified, with its certificates cached on disk.
+"""Every candidate bonding certified: the aggregate, and the cache of its certificates on disk.
 
-:func:`build_catalogue` certifies each candidate of an enumeration
-(:func:`~overcon_cli.design.certification.certify_bonding`) or reads its certificate from the cache,
-and the :class:`Catalogue` lists, counts and groups the certified bondings.
+:func:`certify_all` certifies each candidate of an enumeration
+(:func:`~overcon_cli.design.certification.certify_bonding`) or reads its certificate from the
+cache, and :class:`CertifiedBondings` lists, counts and groups the certified bondings. The cache
+is keyed on :func:`engine_digest`, a hash of the sources whose code decides a certificate, and
+on the catalog's digest: a change of either starts a new cache file, with no string to bump.
 
 >>> from overcon_cli.data.catalog import load_catalog
 >>> from overcon_cli.design.enumeration import enumerate_bondings
 >>> res = enumerate_bondings(load_catalog(), [2], ["angular"])
->>> cat = build_catalogue(res, use_cache=False)
->>> len(cat.listed()), cat.certifications[res.bondings[0].id].certified
-(12, True)
+>>> certified = certify_all(res, use_cache=False)
+>>> len(certified.listed()) == len(res.bondings), certified.certifications[res.bondings[0].id].certified
+(True, True)
 """
 
 from __future__ import annotations
 
+import hashlib
 from collections import Counter
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import lru_cache
+from importlib import resources
+from typing import TYPE_CHECKING, Any
 
 from overcon_cli import __version__
 from overcon_cli.data.cache import cache_for
-from overcon_cli.design.certification import ENGINE, Certification, _Shape, certify_bonding
+from overcon_cli.design.certification import Certification, Shape, certify_bonding
 from overcon_cli.design.enumeration import NO_RELATION, Bonding, Enumeration
 
-__all__ = ["Catalogue", "build_catalogue"]
+if TYPE_CHECKING:
+    from importlib.abc import Traversable
+
+__all__ = [
+    "ENGINE_SOURCES",
+    "CertifiedBondings",
+    "cache_name",
+    "certify_all",
+    "engine_digest",
+    "source_digest",
+]
+
+#: The modules whose code decides a certificate (paths in the package): a change of any of them
+#: changes :func:`engine_digest` and so the cache file.
+ENGINE_SOURCES: tuple[str, ...] = (
+    "model/loop.py",
+    "kinematics/se3.py",
+    "kinematics/geometry.py",
+    "kinematics/bennett.py",
+    "kinematics/relations.py",
+    "kinematics/screws.py",
+    "kinematics/continuation.py",
+    "kinematics/motion.py",
+    "kinematics/certify.py",
+    "design/enumeration.py",
+    "design/certification.py",
+)
+
+
+def source_digest(root: Traversable, paths: tuple[str, ...]) -> str:
+    """A hash of the bytes of ``paths`` under ``root`` (a missing file hashes as missing).
+
+    Parameters
+    ----------
+    root : Traversable
+        The package directory.
+    paths : tuple of str
+        Relative paths of the files.
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits.
+
+    Examples
+    --------
+    >>> root = resources.files("overcon_cli")
+    >>> source_digest(root, ENGINE_SOURCES) == source_digest(root, ENGINE_SOURCES[:-1])
+    False
+    """
+    sha = hashlib.sha256()
+    for rel in paths:
+        node = root
+        for part in rel.split("/"):
+            node = node.joinpath(part)
+        sha.update(rel.encode() + b"\0" + (node.read_bytes() if node.is_file() else b"<missing>") + b"\0")
+    return sha.hexdigest()[:16]
+
+
+@lru_cache(maxsize=1)
+def engine_digest() -> str:
+    """The hash of :data:`ENGINE_SOURCES` of this installation (computed once per process).
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits.
+    """
+    return source_digest(resources.files("overcon_cli"), ENGINE_SOURCES)
+
+
+def cache_name(catalog_digest: str) -> str:
+    """The cache file of the certificates of one catalog by this engine.
+
+    Parameters
+    ----------
+    catalog_digest : str
+        :attr:`~overcon_cli.data.records.Catalog.digest`.
+
+    Returns
+    -------
+    str
+        ``certificates-<version>-<hash of engine and catalog>.json``.
+
+    Examples
+    --------
+    >>> cache_name("abc") != cache_name("abd")
+    True
+    """
+    key = hashlib.sha256(f"{engine_digest()}|{catalog_digest}".encode()).hexdigest()[:16]
+    return f"certificates-{__version__}-{key}.json"
 
 
 @dataclass(frozen=True)
-class Catalogue:
+class CertifiedBondings:
     """Candidate bondings with their certifications.
 
     Parameters
@@ -44,11 +140,39 @@ class Catalogue:
         False when the cache could not be written (the next run certifies again).
     """
 
-    enumeration: Enumeration
-    certifications: Mapping[str, Certification]
+    enumeration: Enumeration = field(repr=False)
+    certifications: Mapping[str, Certification] = field(repr=False)
     cache_path: str | None = None
     cache_hits: int = 0
     cache_written: bool = True
+
+    def __repr__(self) -> str:
+        ms = self.enumeration.mobilities
+        return (
+            f"CertifiedBondings(certified={len(self.listed())}, candidates={self.enumeration.total},"
+            f" mobilities={ms}, cache_hits={self.cache_hits})"
+        )
+
+    def to_record(self) -> dict[str, Any]:
+        """Plain-data form: each candidate's record with its certification's.
+
+        Returns
+        -------
+        dict
+            ``certified`` and ``candidates`` (counts), ``mobilities``, ``cache`` (path or None),
+            and ``bondings``: per candidate, :meth:`~overcon_cli.design.enumeration.Bonding.to_record`
+            with ``certification`` (:meth:`~overcon_cli.design.certification.Certification.to_record`).
+        """
+        return {
+            "certified": len(self.listed()),
+            "candidates": self.enumeration.total,
+            "mobilities": list(self.enumeration.mobilities),
+            "cache": self.cache_path,
+            "bondings": [
+                {**b.to_record(), "certification": self.certifications[b.id].to_record()}
+                for b in self.enumeration.bondings
+            ],
+        }
 
     @property
     def cache_unwritable(self) -> bool:
@@ -120,16 +244,15 @@ class Catalogue:
         return out
 
 
-def build_catalogue(
+def certify_all(
     res: Enumeration,
     seed: int = 0,
     trials: int = 1,
     use_cache: bool = True,
-    digest: str = "",
     progress: Callable[[], None] | None = None,
     measure_uncovered: bool = False,
-) -> Catalogue:
-    """Certify every candidate of ``res`` (results cached on disk per catalog and version).
+) -> CertifiedBondings:
+    """Certify every candidate of ``res`` (results cached on disk per catalog and engine).
 
     ``measure_uncovered`` also builds the candidates no relation covers from their printed
     conditions, to say what mobility they have instead.
@@ -141,9 +264,7 @@ def build_catalogue(
     seed, trials : int
         Seed and number of the random geometries (see :func:`certify_loop`).
     use_cache : bool
-        Read and write the on-disk cache (only with a ``digest``).
-    digest : str
-        Digest of the catalog, part of the cache's name.
+        Read and write the on-disk cache (:func:`cache_name` of ``res.catalog_digest``).
     progress : callable, optional
         Called after each candidate certified afresh.
     measure_uncovered : bool
@@ -151,13 +272,11 @@ def build_catalogue(
 
     Returns
     -------
-    Catalogue
+    CertifiedBondings
         The candidates with their certifications.
     """
-    cache = cache_for(
-        f"catalogue-{__version__}-{ENGINE}-{digest or 'x'}.json", enabled=use_cache and bool(digest)
-    )
-    shapes: dict[str, _Shape] = {}
+    cache = cache_for(cache_name(res.catalog_digest), enabled=use_cache and bool(res.catalog_digest))
+    shapes: dict[str, Shape] = {}
     out = {}
     hits = 0
     for b in res.bondings:
@@ -177,4 +296,4 @@ def build_catalogue(
         if progress is not None:
             progress()
     saved = cache.save()
-    return Catalogue(res, out, None if cache.path is None else str(cache.path), hits, saved)
+    return CertifiedBondings(res, out, None if cache.path is None else str(cache.path), hits, saved)

@@ -24,18 +24,22 @@ Which candidates really move is decided by :mod:`overcon_cli.design.certified`.
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
+from overcon_cli.design.supported import check_relations
 from overcon_cli.kinematics.relations import applies
 from overcon_cli.model import mobility
+from overcon_cli.model.conditions import loop_conditions
 from overcon_cli.model.errors import DomainError
 from overcon_cli.model.loop import Block, Loop
+from overcon_cli.model.notation import loop_notation
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog, EndEffectorChain, Relation, StructuralGroup
     from overcon_cli.model.notation import Style
+    from overcon_cli.model.types import ConditionClass, Convention, StyleName
 
 __all__ = ["NO_RELATION", "Bonding", "Enumeration", "enumerate_bondings"]
 
@@ -75,7 +79,11 @@ class Bonding:
     mobility: int
     table: int
     relation: Relation | None
-    styles: dict[str, Style] = field(repr=False, compare=False, hash=False)
+    styles: Mapping[StyleName, Style] = field(repr=False, compare=False, hash=False)
+
+    def __repr__(self) -> str:
+        rel = self.relation.id if self.relation is not None else None
+        return f"Bonding({self.id!r}, mobility={self.mobility}, table={self.table}, relation={rel!r})"
 
     @property
     def group(self) -> StructuralGroup:
@@ -105,7 +113,7 @@ class Bonding:
         k = self.loop.ee_link or 0
         return (k, k % self.n + 1)
 
-    def notation(self, style: str = "unicode") -> str:
+    def notation(self, style: StyleName = "unicode") -> str:
         """The paper-style notation of the loop.
 
         Parameters
@@ -124,9 +132,9 @@ class Bonding:
         >>> enumerate_bondings(load_catalog(), [2], ["angular"]).bondings[0].notation("ascii")
         '[$*$$]-[$$$$]'
         """
-        return self.loop.notation(self.styles[style])
+        return loop_notation(self.loop, self.styles[style])
 
-    def conditions(self, style: str = "unicode", convention: str = "dh") -> tuple[str, ...]:
+    def conditions(self, style: StyleName = "unicode", convention: Convention = "dh") -> tuple[str, ...]:
         """Joint-numbered axis conditions (``dh``: sufficient DH; ``paper``: the paper's form).
 
         Parameters
@@ -152,7 +160,7 @@ class Bonding:
         >>> enumerate_bondings(load_catalog(), [2], ["angular"]).bondings[0].conditions("ascii")[-1]
         'alpha71 = alpha34'
         """
-        return self.loop.conditions(self.styles[style], convention)
+        return tuple(loop_conditions(self.loop, convention, self.styles[style]))
 
     def to_record(self) -> dict[str, Any]:
         """Plain-data form (the JSON schema of ``enumerate``).
@@ -202,17 +210,44 @@ class Enumeration:
         Candidates generated before any rejection.
     rejected : dict of str to int
         Rejected candidates by reason (block size, duplicate).
+    catalog_digest : str
+        :attr:`~overcon_cli.data.records.Catalog.digest` of the catalog enumerated.
     """
 
-    bondings: tuple[Bonding, ...]
+    bondings: tuple[Bonding, ...] = field(repr=False)
     mobilities: tuple[int, ...]
     candidates: int
     rejected: dict[str, int]
+    catalog_digest: str = ""
 
     @property
     def total(self) -> int:
         """Number of distinct candidate bondings."""
         return len(self.bondings)
+
+    def to_record(self) -> dict[str, Any]:
+        """Plain-data form: the statistics and every candidate's record.
+
+        Returns
+        -------
+        dict
+            ``total``, ``mobilities``, ``candidates``, ``rejected``, ``catalog`` (its digest)
+            and ``bondings`` (:meth:`Bonding.to_record` of each).
+        """
+        return {
+            "total": self.total,
+            "mobilities": list(self.mobilities),
+            "candidates": self.candidates,
+            "rejected": dict(self.rejected),
+            "catalog": self.catalog_digest,
+            "bondings": [b.to_record() for b in self.bondings],
+        }
+
+    def __repr__(self) -> str:
+        return (
+            f"Enumeration(total={self.total}, mobilities={self.mobilities}, candidates={self.candidates},"
+            f" rejected={self.rejected})"
+        )
 
 
 def _splits(group: StructuralGroup, m: int, lo: int, hi: int) -> Iterator[tuple[int, int, bool]]:
@@ -231,7 +266,7 @@ def _candidates(group: StructuralGroup, loop: Loop) -> list[Loop]:
 
 
 def enumerate_bondings(
-    catalog: Catalog, mobilities: Sequence[int] | None = None, classes: Sequence[str] | None = None
+    catalog: Catalog, mobilities: Sequence[int] | None = None, classes: Sequence[ConditionClass] | None = None
 ) -> Enumeration:
     """Bond every end-effector chain into every structural group by the rule above.
 
@@ -253,7 +288,10 @@ def enumerate_bondings(
     ------
     DomainError
         For a mobility no chain gives.
+    CatalogError
+        For a catalog the code cannot serve (:func:`~overcon_cli.design.supported.check_relations`).
     """
+    check_relations(catalog)
     allowed = catalog.mobilities()
     ms = tuple(sorted(set(mobilities if mobilities is not None else allowed)))
     for m in ms:
@@ -294,4 +332,4 @@ def enumerate_bondings(
     bondings = sorted(
         kept.values(), key=lambda x: (x.mobility, x.table, x.group.column, x.group.number, x.id)
     )
-    return Enumeration(tuple(bondings), ms, candidates, dict(rejected))
+    return Enumeration(tuple(bondings), ms, candidates, dict(rejected), catalog.digest)

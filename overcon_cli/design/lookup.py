@@ -9,7 +9,7 @@
 from __future__ import annotations
 
 import difflib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from overcon_cli.design.enumeration import Bonding, enumerate_bondings
@@ -40,7 +40,23 @@ class Found:
     id: str
     kind: str
     bonding: Bonding | None = None
-    entry: dict[str, Any] | None = None
+    entry: dict[str, Any] | None = field(default=None, repr=False)
+
+    def to_record(self) -> dict[str, Any]:
+        """Plain-data form.
+
+        Returns
+        -------
+        dict
+            ``id``, ``kind`` and the bonding's record or the catalog entry as ``entry``.
+
+        Examples
+        --------
+        >>> Found("sg-4", "structural_groups", entry={"id": "sg-4"}).to_record()
+        {'id': 'sg-4', 'kind': 'structural_groups', 'entry': {'id': 'sg-4'}}
+        """
+        entry = self.bonding.to_record() if self.bonding is not None else self.entry
+        return {"id": self.id, "kind": self.kind, "entry": entry}
 
 
 def _bondings(catalog: Catalog) -> dict[str, Bonding]:

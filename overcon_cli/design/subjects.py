@@ -43,7 +43,9 @@ from overcon_cli.kinematics.rrrs.walk import walk
 from overcon_cli.kinematics.se3 import Array
 from overcon_cli.kinematics.se3 import legs as loop_legs
 from overcon_cli.model.chain import loop_graph, rrrs_graph
+from overcon_cli.model.conditions import loop_conditions
 from overcon_cli.model.errors import DomainError, NotConstructible, one_line
+from overcon_cli.model.notation import loop_notation
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -348,10 +350,10 @@ def resolve(catalog: Catalog, target: str, seed: int = 0) -> Subject:
         job.loop,
         job.expected,
         cert,
-        job.loop.notation(style_u),
-        job.loop.notation(style_a),
-        job.loop.conditions(style_u, "dh"),
-        job.loop.conditions(style_a, "paper"),
+        loop_notation(job.loop, style_u),
+        loop_notation(job.loop, style_a),
+        tuple(loop_conditions(job.loop, "dh", style_u)),
+        tuple(loop_conditions(job.loop, "paper", style_a)),
         relation,
         seed,
     )

@@ -25,6 +25,7 @@ from overcon_cli.model.loop import Loop
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog, StructuralGroup
+    from overcon_cli.model.types import ConditionClass
 
 __all__ = ["Job", "matches", "select_jobs"]
 
@@ -181,7 +182,7 @@ def select_jobs(
     catalog: Catalog,
     ids: Sequence[str] = (),
     mobilities: Sequence[int] | None = None,
-    classes: Sequence[str] | None = None,
+    classes: Sequence[ConditionClass] | None = None,
     group: int | None = None,
     column: str | None = None,
     pattern: str | None = None,

@@ -28,13 +28,15 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from overcon_cli.model.errors import DomainError
+from overcon_cli.model.notation import styled
+from overcon_cli.model.types import CONVENTIONS
 
 if TYPE_CHECKING:
     from overcon_cli.model.loop import Block, Loop
+    from overcon_cli.model.notation import Style
+    from overcon_cli.model.types import Convention
 
-__all__ = ["CONVENTIONS", "DH_RELATIONS", "dh_label", "loop_conditions", "paper_label"]
-
-CONVENTIONS = ("dh", "paper")
+__all__ = ["DH_RELATIONS", "dh_label", "loop_conditions", "paper_label"]
 
 
 def dh_label(i: int, n: int) -> str:
@@ -286,8 +288,8 @@ def _paper_junction(loop: Loop) -> list[str]:
     return []
 
 
-def loop_conditions(loop: Loop, convention: str = "dh") -> list[str]:
-    """The joint-numbered conditions of a loop (ASCII; see :func:`~overcon_cli.model.notation.styled`).
+def loop_conditions(loop: Loop, convention: Convention = "dh", style: Style | None = None) -> list[str]:
+    """The joint-numbered conditions of a loop, in ASCII or in a style's typography.
 
     ``dh`` needs a relation the module knows (``loop.junction``); a loop without one (a candidate
     no relation covers) gets its block conditions in the paper's form only.
@@ -296,13 +298,15 @@ def loop_conditions(loop: Loop, convention: str = "dh") -> list[str]:
     ----------
     loop : Loop
         The loop; its ``junction`` names the between-block relation (a key of :data:`DH_RELATIONS`).
-    convention : str
+    convention : {"dh", "paper"}
         ``dh`` (sufficient Denavit-Hartenberg conditions) or ``paper`` (the form of Table 5).
+    style : Style, optional
+        Typography (:func:`~overcon_cli.model.notation.styled`); ASCII when None.
 
     Returns
     -------
     list of str
-        One equation (or equality chain) per item, in ASCII.
+        One equation (or equality chain) per item.
 
     Raises
     ------
@@ -316,10 +320,15 @@ def loop_conditions(loop: Loop, convention: str = "dh") -> list[str]:
     'alpha34 = alpha17'
     >>> loop_conditions(Loop.of(("S", 3), ("P", 4)), "dh")
     ['a12 = a23 = 0', 'd1 = d2 = d3', 'alpha45 = alpha56 = alpha67 = 0']
+    >>> from overcon_cli.model.notation import Style
+    >>> pp = Loop.of(("P", 3), ("P", 4), junction="pp-equal-twist")
+    >>> loop_conditions(pp, "dh", Style("unicode", {}, "*", "-"))[-1]
+    'α71 = α34'
     """
     if convention not in CONVENTIONS:
-        raise DomainError(f"unknown convention {convention!r} (known: {', '.join(CONVENTIONS)})")
+        raise DomainError(f"convention must be one of {', '.join(CONVENTIONS)}, got {convention!r}")
     if convention == "dh" and loop.junction in DH_RELATIONS:
-        return DH_RELATIONS[loop.junction](loop)
-    out = [c for b in loop.blocks for c in _paper_block(b, loop.n)]
-    return out + _paper_junction(loop)
+        out = DH_RELATIONS[loop.junction](loop)
+    else:
+        out = [c for b in loop.blocks for c in _paper_block(b, loop.n)] + _paper_junction(loop)
+    return out if style is None else [styled(c, style) for c in out]

@@ -9,7 +9,13 @@ share one axis condition (kind ``P`` parallel, ``S`` through one point, ``T`` sk
 The identity of a loop is its :meth:`Loop.canonical_form`: the least, over the 2n rotations and
 reflections of the loop, of the sequence of joint kinds and link tags. Two loops are the same
 architecture exactly when their canonical forms are equal (networkx isomorphism of
-:meth:`Loop.graph` decides the same; the tests use it as the cross-check).
+:func:`~overcon_cli.model.chain.loop_graph` decides the same; the tests use it as the cross-check).
+
+A loop is a value: it knows its joints, links and symmetries and nothing that is computed from
+it (its graph is :func:`~overcon_cli.model.chain.loop_graph`, its notation
+:func:`~overcon_cli.model.notation.loop_notation`, its conditions
+:func:`~overcon_cli.model.conditions.loop_conditions`; each of those modules imports this one,
+never the reverse).
 
 >>> a = Loop.of(("P", 3), ("S", 4), ee_link=1, junction="none")
 >>> b = Loop.of(("S", 4), ("P", 3), ee_link=6, junction="none")
@@ -27,10 +33,7 @@ from functools import cached_property
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    import networkx as nx
-
-    from overcon_cli.model.notation import Style
-
+    from overcon_cli.model.types import LinkRole
 __all__ = ["Block", "Loop", "joint_links", "link_joints"]
 
 
@@ -174,7 +177,7 @@ class Loop:
                 out[j - 1] = bi
         return tuple(out)
 
-    def link_role(self, link: int) -> str:
+    def link_role(self, link: int) -> LinkRole:
         """``ee``, ``ground`` or ``link``.
 
         Parameters
@@ -294,77 +297,6 @@ class Loop:
                 ):
                     out.append({link: g(link) for link in range(1, n + 1)})
         return out
-
-    def graph(self) -> nx.Graph:
-        """The tagged networkx graph of the loop (see :mod:`overcon_cli.model.chain`).
-
-        Returns
-        -------
-        networkx.Graph
-            :func:`~overcon_cli.model.chain.loop_graph` of the loop.
-
-        Examples
-        --------
-        >>> Loop.of(("P", 3), ("S", 4)).graph().number_of_edges()
-        7
-        """
-        from overcon_cli.model.chain import loop_graph
-
-        return loop_graph(self)
-
-    def notation(self, style: Style) -> str:
-        """Structural-bonding notation in a style (see :mod:`overcon_cli.model.notation`).
-
-        Parameters
-        ----------
-        style : Style
-            Block marks and typography.
-
-        Returns
-        -------
-        str
-            The notation, blocks in loop order, the end-effector link marked.
-
-        Raises
-        ------
-        DomainError
-            For a block kind the style has no mark for.
-        """
-        from overcon_cli.model.notation import loop_notation
-
-        return loop_notation(self, style)
-
-    def conditions(self, style: Style, convention: str = "dh") -> tuple[str, ...]:
-        """Joint-numbered axis conditions (``convention`` ``dh`` or ``paper``).
-
-        Parameters
-        ----------
-        style : Style
-            Typography of the conditions (``ascii`` or ``unicode``).
-        convention : str
-            ``dh`` (sufficient DH conditions) or ``paper`` (the form of Table 5).
-
-        Returns
-        -------
-        tuple of str
-            The conditions (see :func:`~overcon_cli.model.conditions.loop_conditions`).
-
-        Raises
-        ------
-        DomainError
-            For an unknown ``convention``.
-
-        Examples
-        --------
-        >>> from overcon_cli.model.notation import Style
-        >>> lp = Loop.of(("P", 3), ("P", 4), junction="pp-equal-twist")
-        >>> lp.conditions(Style("unicode", {}, "*", "-"))[-1]
-        'α71 = α34'
-        """
-        from overcon_cli.model.conditions import loop_conditions
-        from overcon_cli.model.notation import styled
-
-        return tuple(styled(c, style) for c in loop_conditions(self, convention))
 
     def with_ground(self, ground_link: int | None) -> Loop:
         """The same loop with a ground link chosen.

@@ -7,7 +7,7 @@ the catalog (``joint_conditions.yaml``, one template of three joints per kind an
 
 >>> from overcon_cli.model.loop import Loop
 >>> st = Style.from_templates("ascii", {"P": "[$$$]", "S": "($$$)"}, ee="*", join="-")
->>> Loop.of(("P", 4), ("P", 3), ee_link=2).notation(st)
+>>> loop_notation(Loop.of(("P", 4), ("P", 3), ee_link=2), st)
 '[$$*$$]-[$$$]'
 """
 

@@ -67,7 +67,7 @@ def _edit(path, old, new):
             "relations.yaml",
             "  - id: pp-equal-twist",
             "  - id: pp-no-code",
-            "no construction or DH conditions",
+            "no DH conditions for this relation in the code",
         ),
         ("end_effector_chains.yaml", "sum_f: 2, me: 7", "sum_f: 2, me: 8", "Eq. 34"),
         (
@@ -163,3 +163,43 @@ def test_installed_package_ships_the_catalog(tmp_path):
         pytest.skip("overcon is not installed in this interpreter (run from a source tree only)")
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == [str(len(FILES)), "14"]
+
+
+def test_an_unknown_key_is_refused_not_ignored(catalog_copy):
+    """The spec of each kind lists every key its entries may hold: a misspelt one is an error."""
+    _edit(catalog_copy / "end_effector_chains.yaml", "sum_f: 2, me: 7", "sum_f: 2, me: 7, mee: 7")
+    with pytest.raises(CatalogError, match=r"end_effector_chains.yaml: entry 'ee-3': key 'mee': unknown key"):
+        load_catalog(catalog_copy)
+
+
+def test_an_unknown_top_level_key_is_refused(catalog_copy):
+    _edit(catalog_copy / "relations.yaml", "kind: relations\n", "kind: relations\nentriez: []\n")
+    with pytest.raises(CatalogError, match=r"relations.yaml: key 'entriez': unknown key"):
+        load_catalog(catalog_copy)
+
+
+def test_a_confidence_outside_its_vocabulary_is_refused(catalog_copy):
+    _edit(catalog_copy / "structural_groups.yaml", "confidence: high", "confidence: sure")
+    with pytest.raises(CatalogError, match=r"key 'confidence': must be one of high, medium, low"):
+        load_catalog(catalog_copy)
+
+
+def test_every_record_gives_back_the_keys_of_its_entry(cat):
+    """Each spec maps its file's keys to record attributes; ``to_record`` maps them back."""
+    records = {"bonding_rule": [cat.rule]} | {k: getattr(cat, k) for k in FILES if k != "bonding_rule"}
+    for kind, entries in cat.raw.items():
+        for raw, record in zip(entries, records[kind], strict=True):
+            assert set(raw) - {"also_blocks"} <= set(record.to_record()), (kind, raw["id"])
+            assert record.id == raw["id"]
+
+
+def test_the_catalog_and_its_records_have_short_reprs(cat):
+    assert len(repr(cat)) < 300
+    records = [cat.rule, *(e for k in FILES if k != "bonding_rule" for e in getattr(cat, k))]
+    assert max(len(repr(r)) for r in records) < 300
+
+
+def test_the_catalog_record_is_plain_data(cat):
+    rec = cat.to_record()
+    assert json.loads(json.dumps(rec)) == rec
+    assert [len(rec[k]) for k in FILES] == [len(v) for v in cat.raw.values()]

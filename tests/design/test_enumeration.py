@@ -40,7 +40,10 @@ def test_no_two_bondings_isomorphic(cat):
         buckets.setdefault(_bucket(b.loop), []).append(b)
     for group in buckets.values():
         for b1, b2 in itertools.combinations(group, 2):
-            assert not chain.is_isomorphic(b1.loop.graph(), b2.loop.graph()), (b1.id, b2.id)
+            assert not chain.is_isomorphic(chain.loop_graph(b1.loop), chain.loop_graph(b2.loop)), (
+                b1.id,
+                b2.id,
+            )
 
 
 def test_every_dropped_candidate_is_isomorphic_to_a_kept_one(cat):
@@ -48,7 +51,7 @@ def test_every_dropped_candidate_is_isomorphic_to_a_kept_one(cat):
     res = enumerate_bondings(cat)
     kept = {}
     for b in res.bondings:
-        kept.setdefault(_bucket(b.loop), []).append(b.loop.graph())
+        kept.setdefault(_bucket(b.loop), []).append(chain.loop_graph(b.loop))
     admitted = 0
     for g in cat.structural_groups:
         for m in cat.mobilities():
@@ -57,7 +60,7 @@ def test_every_dropped_candidate_is_isomorphic_to_a_kept_one(cat):
                     bare = Loop.of((g.three_block.kind, a), (g.two_block.kind, b), ee_link=k)
                     for loop in _candidates(g, bare):
                         same = kept.get(_bucket(loop), [])
-                        assert sum(chain.is_isomorphic(loop.graph(), h) for h in same) == 1
+                        assert sum(chain.is_isomorphic(chain.loop_graph(loop), h) for h in same) == 1
                         admitted += 1
     assert admitted - res.total == res.rejected[REJECT_DUPLICATE]
 

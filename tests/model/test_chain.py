@@ -9,7 +9,7 @@ from overcon_cli.output.graphs import from_json, to_json
 
 def test_group_graphs_have_the_group_blocks(cat):
     for g in cat.structural_groups:
-        G = Loop(g.blocks).graph()
+        G = chain.loop_graph(Loop(g.blocks))
         assert G.number_of_nodes() == 5 and G.number_of_edges() == 5
         kinds = chain.joint_kinds(G)
         for b in g.blocks:
@@ -44,7 +44,7 @@ def test_relabelling_keeps_canonical_form_and_isomorphism(ks, r, flip, ee):
         ks2 = ks2[::-1]
         ee2 = (n - ee2 - 1) % n + 1
     b = _loop(ks2, ee2)
-    assert chain.is_isomorphic(a.graph(), b.graph())
+    assert chain.is_isomorphic(chain.loop_graph(a), chain.loop_graph(b))
     assert a.canonical_form() == b.canonical_form()
 
 
@@ -54,22 +54,26 @@ def test_canonical_form_agrees_with_networkx(k1, e1, k2, e2):
     a = _loop(k1, (e1 - 1) % len(k1) + 1)
     b = _loop(k2, (e2 - 1) % len(k2) + 1)
     if a.n == b.n:
-        assert (a.canonical_form() == b.canonical_form()) == chain.is_isomorphic(a.graph(), b.graph())
+        assert (a.canonical_form() == b.canonical_form()) == chain.is_isomorphic(
+            chain.loop_graph(a), chain.loop_graph(b)
+        )
 
 
 @given(kinds_st, st.integers(1, 10))
 def test_json_round_trip(ks, ee):
     lp = _loop(ks, (ee - 1) % len(ks) + 1, "equal-twist")
-    g = lp.graph()
+    g = chain.loop_graph(lp)
     g2 = from_json(to_json(g))
     assert chain.is_isomorphic(g, g2)
     assert chain.graph_loop(g2).canonical_form() == lp.canonical_form()
 
 
 def test_different_tags_not_isomorphic():
-    a = Loop.of(("P", 3), ("S", 2), ee_link=1).graph()
-    assert not chain.is_isomorphic(a, Loop.of(("P", 3), ("S", 2), ee_link=4).graph())
-    assert not chain.is_isomorphic(Loop.of(("P", 3), ("S", 2)).graph(), Loop.of(("P", 2), ("S", 3)).graph())
+    a = chain.loop_graph(Loop.of(("P", 3), ("S", 2), ee_link=1))
+    assert not chain.is_isomorphic(a, chain.loop_graph(Loop.of(("P", 3), ("S", 2), ee_link=4)))
+    assert not chain.is_isomorphic(
+        chain.loop_graph(Loop.of(("P", 3), ("S", 2))), chain.loop_graph(Loop.of(("P", 2), ("S", 3)))
+    )
 
 
 def test_same_kind_blocks_are_told_apart_by_the_junction():
@@ -77,4 +81,4 @@ def test_same_kind_blocks_are_told_apart_by_the_junction():
     two = Loop.of(("P", 3), ("P", 4), junction="equal-twist")
     one = Loop((Block("P", tuple(range(1, 8))),))
     assert two.canonical_form() != one.canonical_form()
-    assert not nx.is_isomorphic(two.graph(), one.graph(), node_match=lambda a, b: a == b)
+    assert not nx.is_isomorphic(chain.loop_graph(two), chain.loop_graph(one), node_match=lambda a, b: a == b)

@@ -9,7 +9,7 @@ from overcon_cli.output.report import Column, Report, Table
 
 if TYPE_CHECKING:
     from overcon_cli.design.certification import Certification
-    from overcon_cli.design.certified import Catalogue
+    from overcon_cli.design.certified import CertifiedBondings
     from overcon_cli.design.compare import Comparison
     from overcon_cli.design.enumeration import Bonding, Enumeration
 
@@ -35,7 +35,7 @@ def bonding_record(b: Bonding, c: Certification, with_grounds: bool) -> dict[str
 
 
 def enumeration(
-    catalogue: Catalogue,
+    catalogue: CertifiedBondings,
     listed: Sequence[Bonding],
     comps: Sequence[Comparison],
     with_grounds: bool = False,

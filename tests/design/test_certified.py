@@ -5,7 +5,7 @@ from collections import Counter, defaultdict
 import numpy as np
 import pytest
 
-from overcon_cli.design.certified import build_catalogue
+from overcon_cli.design.certified import certify_all
 from overcon_cli.design.compare import compare_with_paper
 from overcon_cli.design.enumeration import enumerate_bondings
 from overcon_cli.kinematics.certify import from_witness
@@ -106,7 +106,7 @@ def test_uncovered_candidates_measure_n_minus_6(cat, catalogue):
         "no relation of the catalog builds it" in catalogue.certifications[b.id].reason for b in la
     )
     res = enumerate_bondings(cat, [2, 3], ["linear-angular"])
-    measured = build_catalogue(res, use_cache=False, measure_uncovered=True)
+    measured = certify_all(res, use_cache=False, measure_uncovered=True)
     grown = [
         b
         for b in res.bondings
