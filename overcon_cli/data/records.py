@@ -170,6 +170,7 @@ class StructuralGroup(Record):
     relations: tuple[str, ...]
     printed: tuple[str, ...] = field(repr=False)
     confidence: Confidence
+    note: str = field(repr=False)
     source: str
 
     @property

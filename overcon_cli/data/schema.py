@@ -124,6 +124,7 @@ CLASS = Field("class", str, choice(CLASSES), attr="cls")
 CONFIDENCE = Field("confidence", str, choice(CONFIDENCES))
 NAME = Field("name", str)
 NUMBER = Field("number", int)
+NOTE = Field("note", str, text, optional=True, default="")  # prose: where the project departs from the print
 
 
 # --------------------------------------------------------------------------- bonding rule
@@ -269,6 +270,7 @@ GROUPS = Spec(
         Field("relations", list, _refs("relations")),
         Field("printed", list, strings),
         CONFIDENCE,
+        NOTE,
         SOURCE,
     ),
     (_group,),
@@ -380,7 +382,7 @@ FAMILIES = Spec(
         Field("requires", list, strings),
         Field("keys", dict, str_map),
         Field("defaults", dict, _defaults),
-        Field("note", str, text, optional=True, default=""),
+        NOTE,
         SOURCE,
     ),
     (_family,),
