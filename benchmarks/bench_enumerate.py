@@ -1,8 +1,10 @@
 """Benchmark: enumeration by rule, the certified catalogue (cold and cached), CLI start-up.
 
-Targets: full enumeration under 0.5 s; ``overcon --help`` under 0.3 s. The certification of every
-candidate is numeric (paths to 1 rad); its results are cached on disk per catalog and version, so
-the first listing on a machine is slower than the next ones: both are printed.
+Targets: full enumeration under 0.5 s; ``overcon --help`` under 0.3 s. Also printed: the
+process cost of ``import overcon_cli`` beside ``python -c pass`` (the API is lazy) and of
+``oc.catalogue()`` from the cache. The certification of every candidate is numeric (paths to
+1 rad); its results are cached on disk per catalog and engine, so the first listing on a machine
+is slower than the next ones: both are printed.
 
 Run: ``python benchmarks/bench_enumerate.py``
 """
@@ -52,6 +54,16 @@ def main() -> None:
         certify_all(enumerate_bondings(cat))  # fill the cache
         warm = _runs(lambda: certify_all(enumerate_bondings(cat)), 5)
         helps = _process(["--help"], env, 5)
+        bare, imports = (
+            _runs(lambda c=c: subprocess.run([sys.executable, "-c", c], check=True, env=env), 5)
+            for c in ("pass", "import overcon_cli")
+        )
+        api = _runs(
+            lambda: subprocess.run(
+                [sys.executable, "-c", "import overcon_cli as oc; oc.catalogue()"], check=True, env=env
+            ),
+            3,
+        )
         cli_warm = _process(["enumerate", "--conditions", "all", "--format", "json"], env, 3)
     listed = certify_all(res, use_cache=False).listed()
     print(f"catalog load (first): {t_load * 1000:.1f} ms")
@@ -62,6 +74,11 @@ def main() -> None:
         f"cached median {statistics.median(warm) * 1000:.1f} ms (target < 500 ms)"
     )
     print(f"overcon --help (process): median {statistics.median(helps) * 1000:.1f} ms (target < 300 ms)")
+    print(
+        f"python -c 'import overcon_cli' (process): median {statistics.median(imports) * 1000:.1f} ms"
+        f" (python -c pass: {statistics.median(bare) * 1000:.1f} ms)"
+    )
+    print(f"oc.catalogue() (process, cached): median {statistics.median(api) * 1000:.1f} ms")
     print(
         f"overcon enumerate --conditions all --format json (process, cached): "
         f"median {statistics.median(cli_warm) * 1000:.1f} ms"

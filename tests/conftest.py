@@ -51,18 +51,6 @@ def examples(n: int) -> int:
     return n * EXPLORE_FACTOR if PROFILE == "explore" else n
 
 
-@pytest.fixture(scope="session", autouse=True)
-def _private_cache(tmp_path_factory):
-    """Certificates are cached in a directory of this test session only (never a stale one)."""
-    old = os.environ.get("OVERCON_CACHE_DIR")
-    os.environ["OVERCON_CACHE_DIR"] = str(tmp_path_factory.mktemp("overcon-cache"))
-    yield
-    if old is None:
-        os.environ.pop("OVERCON_CACHE_DIR", None)
-    else:
-        os.environ["OVERCON_CACHE_DIR"] = old
-
-
 @pytest.fixture(scope="session")
 def cat():
     return load_catalog()

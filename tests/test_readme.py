@@ -114,3 +114,15 @@ def test_every_sentence_about_rigid_yaml_says_what_it_is():
         text = " ".join((ROOT / path).read_text(encoding="utf-8").replace("#", " ").split())
         assert what in text, path
         assert "rounded to two decimals:" not in text.replace(what, ""), path
+
+
+def test_the_python_api_block_runs_as_a_doctest(monkeypatch):
+    """The README's Python API section is a doctest: every output shown is what the API returns."""
+    import doctest
+
+    monkeypatch.chdir(ROOT)
+    block = _block("## Python API", "python")
+    test = doctest.DocTestParser().get_doctest(block, {}, "README.md (Python API)", "README.md", 0)
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+    runner.run(test)
+    assert test.examples and runner.failures == 0

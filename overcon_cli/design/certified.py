@@ -2,9 +2,9 @@
 
 :func:`certify_all` certifies each candidate of an enumeration
 (:func:`~overcon_cli.design.certification.certify_bonding`) or reads its certificate from the
-cache, and :class:`CertifiedBondings` lists, counts and groups the certified bondings. The cache
-is keyed on :func:`engine_digest`, a hash of the sources whose code decides a certificate, and
-on the catalog's digest: a change of either starts a new cache file, with no string to bump.
+cache, and :class:`CertifiedBondings` lists, counts, selects and groups the certified bondings.
+The cache file is named by :func:`~overcon_cli.design.engine.cache_name`: a hash of the sources
+whose code decides a certificate and of the catalog, so a change of either starts a new one.
 
 >>> from overcon_cli.data.catalog import load_catalog
 >>> from overcon_cli.design.enumeration import enumerate_bondings
@@ -16,110 +16,24 @@ on the catalog's digest: a change of either starts a new cache file, with no str
 
 from __future__ import annotations
 
-import hashlib
 from collections import Counter
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from functools import lru_cache
-from importlib import resources
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Literal
 
-from overcon_cli import __version__
 from overcon_cli.data.cache import cache_for
 from overcon_cli.design.certification import Certification, Shape, certify_bonding
+from overcon_cli.design.certified_bonding import CertifiedBonding, Selection, lookup
+from overcon_cli.design.engine import cache_name
 from overcon_cli.design.enumeration import NO_RELATION, Bonding, Enumeration
+from overcon_cli.model.errors import DomainError, one_line
+from overcon_cli.model.html import html_table
+from overcon_cli.model.types import CLASSES, one_of
 
 if TYPE_CHECKING:
-    from importlib.abc import Traversable
+    from overcon_cli.model.types import ConditionClass
 
-__all__ = [
-    "ENGINE_SOURCES",
-    "CertifiedBondings",
-    "cache_name",
-    "certify_all",
-    "engine_digest",
-    "source_digest",
-]
-
-#: The modules whose code decides a certificate (paths in the package): a change of any of them
-#: changes :func:`engine_digest` and so the cache file.
-ENGINE_SOURCES: tuple[str, ...] = (
-    "model/loop.py",
-    "kinematics/se3.py",
-    "kinematics/geometry.py",
-    "kinematics/bennett.py",
-    "kinematics/relations.py",
-    "kinematics/screws.py",
-    "kinematics/continuation.py",
-    "kinematics/motion.py",
-    "kinematics/certify.py",
-    "design/enumeration.py",
-    "design/certification.py",
-)
-
-
-def source_digest(root: Traversable, paths: tuple[str, ...]) -> str:
-    """A hash of the bytes of ``paths`` under ``root`` (a missing file hashes as missing).
-
-    Parameters
-    ----------
-    root : Traversable
-        The package directory.
-    paths : tuple of str
-        Relative paths of the files.
-
-    Returns
-    -------
-    str
-        16 hexadecimal digits.
-
-    Examples
-    --------
-    >>> root = resources.files("overcon_cli")
-    >>> source_digest(root, ENGINE_SOURCES) == source_digest(root, ENGINE_SOURCES[:-1])
-    False
-    """
-    sha = hashlib.sha256()
-    for rel in paths:
-        node = root
-        for part in rel.split("/"):
-            node = node.joinpath(part)
-        sha.update(rel.encode() + b"\0" + (node.read_bytes() if node.is_file() else b"<missing>") + b"\0")
-    return sha.hexdigest()[:16]
-
-
-@lru_cache(maxsize=1)
-def engine_digest() -> str:
-    """The hash of :data:`ENGINE_SOURCES` of this installation (computed once per process).
-
-    Returns
-    -------
-    str
-        16 hexadecimal digits.
-    """
-    return source_digest(resources.files("overcon_cli"), ENGINE_SOURCES)
-
-
-def cache_name(catalog_digest: str) -> str:
-    """The cache file of the certificates of one catalog by this engine.
-
-    Parameters
-    ----------
-    catalog_digest : str
-        :attr:`~overcon_cli.data.records.Catalog.digest`.
-
-    Returns
-    -------
-    str
-        ``certificates-<version>-<hash of engine and catalog>.json``.
-
-    Examples
-    --------
-    >>> cache_name("abc") != cache_name("abd")
-    True
-    """
-    key = hashlib.sha256(f"{engine_digest()}|{catalog_digest}".encode()).hexdigest()[:16]
-    return f"certificates-{__version__}-{key}.json"
+__all__ = ["CertifiedBondings", "certify_all"]
 
 
 @dataclass(frozen=True)
@@ -154,25 +68,123 @@ class CertifiedBondings:
         )
 
     def to_record(self) -> dict[str, Any]:
-        """Plain-data form: each candidate's record with its certification's.
+        """Plain-data form: every candidate with its certification.
 
         Returns
         -------
         dict
             ``certified`` and ``candidates`` (counts), ``mobilities``, ``cache`` (path or None),
-            and ``bondings``: per candidate, :meth:`~overcon_cli.design.enumeration.Bonding.to_record`
-            with ``certification`` (:meth:`~overcon_cli.design.certification.Certification.to_record`).
+            and ``bondings``: :meth:`~overcon_cli.design.certified_bonding.CertifiedBonding.to_record`
+            of every candidate.
         """
         return {
             "certified": len(self.listed()),
             "candidates": self.enumeration.total,
             "mobilities": list(self.enumeration.mobilities),
             "cache": self.cache_path,
-            "bondings": [
-                {**b.to_record(), "certification": self.certifications[b.id].to_record()}
-                for b in self.enumeration.bondings
-            ],
+            "bondings": [self.item(b).to_record() for b in self.enumeration.bondings],
         }
+
+    def item(self, b: Bonding) -> CertifiedBonding:
+        """A candidate with its certification."""
+        return CertifiedBonding(b, self.certifications[b.id])
+
+    def __getitem__(self, ident: str) -> CertifiedBonding:
+        """Any candidate by id, certified or not; ``KeyError`` with the closest ids."""
+        return self.item(lookup({b.id: b for b in self.enumeration.bondings}, ident))
+
+    def __contains__(self, ident: object) -> bool:
+        return any(b.id == ident for b in self.enumeration.bondings)
+
+    def __iter__(self) -> Iterator[CertifiedBonding]:
+        """The certified bondings, in enumeration order (as ``enumerate`` lists them)."""
+        return (self.item(b) for b in self.listed())
+
+    def __len__(self) -> int:
+        """Number of certified bondings."""
+        return len(self.listed())
+
+    def select(
+        self,
+        *,
+        mobility: int | Sequence[int] | None = None,
+        conditions: ConditionClass | Literal["all"] | None = None,
+        group: int | str | None = None,
+        column: str | None = None,
+        ee_full: bool | None = None,
+        pattern: str | None = None,
+        include_uncertified: bool = False,
+    ) -> Selection:
+        """The certified bondings that pass every filter given (as ``overcon enumerate`` does;
+        its ``--conditions`` is ``angular`` unless given, here every class is).
+
+        Parameters
+        ----------
+        mobility : int or sequence of int, optional
+            Mobilities M (Eq. 33).
+        conditions : {"angular", "linear-angular", "all"}, optional
+            The class of conditions (Tables 3 and 4).
+        group : int or str, optional
+            A structural group one of the bonding's groups must be: its number (Table 5) or id.
+        column : str, optional
+            A column of Tables 7-8 (``a``..``e``).
+        ee_full : bool, optional
+            True: only bondings whose end effector gets all M DoF for some ground link; False:
+            only the others.
+        pattern : str, optional
+            A shell pattern the id must match (``sg2-*``).
+        include_uncertified : bool
+            Also the candidates that are not certified.
+
+        Returns
+        -------
+        Selection
+            In enumeration order.
+
+        Raises
+        ------
+        DomainError
+            Naming the parameter for a value outside its domain.
+        """
+        from overcon_cli.design.verification import matches
+
+        ms = self._mobilities(mobility)
+        cls = None if conditions in (None, "all") else one_of(conditions, CLASSES, "conditions")
+        number = self._group_number(group)
+        picked = [
+            b
+            for b in self.listed(include_uncertified)
+            if (ms is None or b.mobility in ms)
+            and (cls is None or b.group.cls == cls)
+            and matches(b, number, column, pattern)
+            and (ee_full is None or (self.certifications[b.id].ee_dof == b.mobility) == ee_full)
+        ]
+        return Selection(tuple(self.item(b) for b in picked))
+
+    def _mobilities(self, mobility: int | Sequence[int] | None) -> frozenset[int] | None:
+        if mobility is None:
+            return None
+        ms = frozenset([mobility] if isinstance(mobility, int) else mobility)
+        bad = sorted(m for m in ms if m not in self.enumeration.mobilities)
+        if bad:
+            known = ", ".join(map(str, self.enumeration.mobilities))
+            raise DomainError(f"mobility must be one of {known}, got {bad[0]!r}")
+        return ms
+
+    def _group_number(self, group: int | str | None) -> int | None:
+        if group is None or (isinstance(group, int) and not isinstance(group, bool)):
+            return group
+        numbers = {g.id: g.number for b in self.enumeration.bondings for g in b.groups}
+        if group not in numbers:
+            raise DomainError(f"group must be a structural group number or id, got {one_line(group, 40)!r}")
+        return numbers[group]
+
+    def _repr_html_(self) -> str:
+        counts = self.counts()
+        cols = sorted({c for row in counts.values() for c in row if c != "total"})
+        rows = [[f"M = {m}", *(row.get(c, 0) for c in cols), row["total"]] for m, row in counts.items()]
+        caption = f"{len(self)} certified of {self.enumeration.total} candidate bondings"
+        return html_table(rows, ["", *cols, "total"], caption=caption)
 
     @property
     def cache_unwritable(self) -> bool:
@@ -264,7 +276,8 @@ def certify_all(
     seed, trials : int
         Seed and number of the random geometries (see :func:`certify_loop`).
     use_cache : bool
-        Read and write the on-disk cache (:func:`cache_name` of ``res.catalog_digest``).
+        Read and write the on-disk cache (the file
+        :func:`~overcon_cli.design.engine.cache_name` of ``res.catalog_digest``).
     progress : callable, optional
         Called after each candidate certified afresh.
     measure_uncovered : bool

@@ -18,7 +18,7 @@ import os
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -26,6 +26,10 @@ from overcon_cli.data.params import load_params, parse_params
 from overcon_cli.design.rrrs_families import FamilySource, member_of, printed_rows, synthesize
 from overcon_cli.kinematics.rrrs import DEFAULT_TOL, Closure, RRRSParams, coefficients, solve
 from overcon_cli.model.errors import InputError, OverconError, one_line
+from overcon_cli.model.html import html_table
+
+if TYPE_CHECKING:
+    from overcon_cli.model.types import Verdict
 
 __all__ = [
     "STDIN",
@@ -88,6 +92,24 @@ class CheckResult:
     def mobile(self) -> bool:
         """True only when the linkage was read and moves genuinely."""
         return self.closure is not None and self.closure.mobile
+
+    @property
+    def verdict(self) -> Verdict | None:
+        """The closure's verdict (None when the input could not be checked)."""
+        return None if self.closure is None else self.closure.verdict
+
+    def _repr_html_(self) -> str:
+        c = self.closure
+        rows: list[list[object]] = [["file", display_path(self.file)], ["verdict", self.verdict]]
+        if c is not None:
+            rows += [
+                ["reason", c.reason],
+                ["motion (deg)", "; ".join(f"{lo:g}..{hi:g}" for lo, hi in c.motion)],
+            ]
+            rows += [["families", ", ".join(self.families)], ["Table 2 rows", ", ".join(self.table2_rows)]]
+        if self.error:
+            rows.append(["error", self.error])
+        return html_table(rows)
 
     def to_record(self) -> dict[str, Any]:
         """Plain-data form: the same keys whether the check succeeded or failed.
