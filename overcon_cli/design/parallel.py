@@ -12,6 +12,11 @@ stops early (a closed pipe) stops the pool the same way. A worker process that d
 of memory) does not end the batch: each item that was in flight then gets ``on_crash(item, why)``
 and a fresh pool takes the rest.
 
+Workers are forked from a fork server that has numpy and ``fn``'s module loaded (a spawned
+interpreter where there is no fork server); as with :mod:`multiprocessing`, a script that calls
+:func:`ordered_map` with ``jobs > 1`` needs the ``if __name__ == "__main__":`` guard (the
+``overcon`` command has it).
+
 >>> list(ordered_map(_power, 2, range(5), jobs=1))
 [0, 1, 4, 9, 16]
 """
