@@ -63,6 +63,7 @@ def _sigterm_stops() -> Iterator[None]:
     "out",
     type=click.Path(file_okay=False),
     required=True,
+    metavar="DIR",
     help="Directory of the records: manifest.json and one file per partition.",
 )
 @click.option(
