@@ -2,41 +2,18 @@
 
 from __future__ import annotations
 
-import contextlib
-import signal
-from collections.abc import Iterator
 from typing import Any
 
 import click
 
 from overcon_cli.cli.options import FAMILY, accepts, common
 from overcon_cli.cli.rrrs_cmds import _setting
+from overcon_cli.cli.signals import EXIT_TERMINATED, Terminated
 from overcon_cli.cli.state import state
 
 __all__ = ["COMMANDS", "sweep"]
 
 PLOT_LIMIT = 10**7  #: points the map can draw (one byte each while the sweep runs)
-EXIT_TERMINATED = 143  #: 128 + SIGTERM
-
-
-class Terminated(KeyboardInterrupt):
-    """SIGTERM, raised in the main thread so that the sweep stops as on Ctrl-C."""
-
-
-@contextlib.contextmanager
-def _sigterm_stops() -> Iterator[None]:
-    def stop(signum: int, frame: Any) -> None:
-        raise Terminated
-
-    try:
-        old = signal.signal(signal.SIGTERM, stop)
-    except ValueError:  # not the main thread
-        yield
-        return
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, old)
 
 
 @click.command("sweep", short_help="Classify a grid of linkages of an RRRS family (Dask).")
@@ -162,23 +139,18 @@ def sweep(
     store = SweepStore(out, spec, store_fmt)
     store.check(resume)
     ctx = click.get_current_context()
-    with _sigterm_stops():
-        try:
-            with open_engine(scheduler, workers, timeout) as engine:
-                st.log(
-                    f"sweep {spec.digest}: {spec.size} linkages, {engine.workers} worker(s) of {engine.where}"
-                )
-                done = store.open(resume)
-                with progress(spec.size, "sweeping") as bar:
-                    run = run_sweep(spec, store, engine, done, bar.advance, codes)
-        except Terminated:
-            st.info(
-                f"terminated: the finished partitions are in {out}; --resume finishes the sweep", always=True
-            )
-            ctx.exit(EXIT_TERMINATED)
-        except KeyboardInterrupt:
-            st.info(f"the finished partitions are in {out}; --resume finishes the sweep", always=True)
-            raise
+    try:  # SIGTERM raises Terminated (cli/signals.py)
+        with open_engine(scheduler, workers, timeout) as engine:
+            st.log(f"sweep {spec.digest}: {spec.size} linkages, {engine.workers} worker(s) of {engine.where}")
+            done = store.open(resume)
+            with progress(spec.size, "sweeping") as bar:
+                run = run_sweep(spec, store, engine, done, bar.advance, codes)
+    except Terminated:
+        st.info(f"terminated: the finished partitions are in {out}; --resume finishes the sweep", always=True)
+        ctx.exit(EXIT_TERMINATED)
+    except KeyboardInterrupt:
+        st.info(f"the finished partitions are in {out}; --resume finishes the sweep", always=True)
+        raise
     if plot_out is not None and codes is not None:
         from overcon_cli.model.errors import OutputError
 

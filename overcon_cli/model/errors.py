@@ -1,14 +1,15 @@
 """The one error hierarchy of overcon; only the command line catches these.
 
 Every message is one line: user text inside it (file names, keys, values) passes through
-:func:`one_line`, which escapes control characters and truncates long values.
+:func:`one_line`, which escapes control characters and truncates long values (the escapes of
+:mod:`overcon_cli.model.text`, re-exported here: :func:`escape_for_line`, :func:`short_repr`).
 """
 
 from __future__ import annotations
 
-import itertools
 import os
-import unicodedata
+
+from overcon_cli.model.text import escape_for_line, short_repr
 
 __all__ = [
     "CatalogError",
@@ -23,126 +24,7 @@ __all__ = [
     "short_repr",
 ]
 
-PATH_LIMIT, KEY_LIMIT, REASON_LIMIT, VALUE_LIMIT = 160, 60, 240, 60
-ELLIPSIS = "\u2026"
-_NAMED_ESCAPES = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}
-
-
-def _escape_char(ch: str) -> str:
-    named = _NAMED_ESCAPES.get(ch)
-    if named is not None:
-        return named
-    cat = unicodedata.category(ch)
-    if cat[0] == "C" or cat in ("Zl", "Zp"):  # Cc Cf Cs Co Cn, line and paragraph separators
-        o = ord(ch)
-        if o < 0x100:
-            return f"\\x{o:02x}"
-        if o < 0x10000:
-            return f"\\u{o:04x}"
-        return f"\\U{o:08x}"
-    return ch
-
-
-def escape_for_line(text: object, limit: int = VALUE_LIMIT) -> str:
-    """Make ``text`` safe for one line of a message: escape, then truncate to ``limit`` characters.
-
-    Newline, carriage return and tab become ``\\n``, ``\\r``, ``\\t``; every other control,
-    format (bidi overrides, zero-width, BOM), surrogate, private-use or unassigned code point and
-    the Unicode line and paragraph separators become ``\\xNN``, ``\\uNNNN`` or ``\\UNNNNNNNN``.
-    Backslashes themselves are kept, so escaping twice changes nothing. A result longer than
-    ``limit`` is cut (never inside an escape) and ends in ``…``. Work is proportional to
-    ``limit``, not to ``len(text)`` (a 50 MB string costs nothing).
-
-    Parameters
-    ----------
-    text : object
-        The text; anything else is first described by :func:`short_repr`.
-    limit : int
-        Maximum length of the result (>= 1).
-
-    Returns
-    -------
-    str
-        A string without line breaks or control characters, at most ``limit`` long.
-
-    Raises
-    ------
-    ValueError
-        If ``limit < 1``.
-
-    Examples
-    --------
-    >>> escape_for_line("a\\tb\\u202ec")
-    'a\\\\tb\\\\u202ec'
-    >>> escape_for_line("x" * 10, 5)
-    'xxxx…'
-    """
-    if limit < 1:
-        raise ValueError("limit must be >= 1")
-    if not isinstance(text, str):
-        text = short_repr(text, limit)
-    if len(text) <= limit and text.isprintable():
-        return text
-    pieces: list[str] = []
-    total = 0
-    for ch in itertools.islice(text, limit + 1):
-        esc = _escape_char(ch)
-        pieces.append(esc)
-        total += len(esc)
-        if total > limit:
-            break
-    if total <= limit and len(pieces) == len(text):
-        return "".join(pieces)
-    kept: list[str] = []
-    used = 0
-    for esc in pieces:
-        if used + len(esc) > limit - 1:
-            break
-        kept.append(esc)
-        used += len(esc)
-    return "".join(kept) + ELLIPSIS
-
-
-def short_repr(value: object, limit: int = VALUE_LIMIT) -> str:
-    """A bounded, one-line description of a value for an error message.
-
-    Strings are quoted and escaped; numbers, booleans and ``None`` are shown (an integer too long
-    to print is described by its size); containers by their size only. Never raises and never
-    walks a container.
-
-    Parameters
-    ----------
-    value : object
-        The value to describe.
-    limit : int
-        Maximum length of an escaped string or number (at least 3 is used).
-
-    Returns
-    -------
-    str
-        The one-line description.
-
-    Examples
-    --------
-    >>> short_repr("a\\nb"), short_repr(10**5000), short_repr([1, [2]]), short_repr(1.5)
-    ("'a\\\\nb'", '<integer of about 5001 digits>', 'a list of 2 items', '1.5')
-    """
-    limit = max(limit, 3)
-    if isinstance(value, str):
-        return "'" + escape_for_line(value, limit - 2) + "'"
-    if isinstance(value, bool) or value is None or isinstance(value, float):
-        return repr(value)
-    if isinstance(value, int):
-        if value.bit_length() > 200:  # more than 60 digits: describe, never convert
-            return f"<integer of about {int(value.bit_length() * 0.30103) + 1} digits>"
-        return escape_for_line(str(value), limit)
-    if isinstance(value, (bytes, bytearray)):
-        return escape_for_line(bytes(value[: limit * 4]).decode("utf-8", "backslashreplace"), limit)
-    if isinstance(value, (list, tuple)):
-        return f"a list of {len(value)} item{'s' if len(value) != 1 else ''}"
-    if isinstance(value, dict):
-        return f"a mapping of {len(value)} key{'s' if len(value) != 1 else ''}"
-    return f"<{type(value).__name__}>"
+PATH_LIMIT, KEY_LIMIT, REASON_LIMIT = 160, 60, 240
 
 
 def _path_text(path: object) -> str:

@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from overcon_cli.kinematics.se3 import leg_links, model_size, unit
 from overcon_cli.model.loop import link_joints
+from overcon_cli.model.text import plot_text
 from overcon_cli.output.sites import SHARED_TOL, site_shifts
 
 if TYPE_CHECKING:
@@ -210,7 +211,7 @@ def _figure(
     ax.tick_params(labelsize=7)
     for pane in (ax.xaxis, ax.yaxis, ax.zaxis):
         pane.set_pane_color((0.97, 0.97, 0.98, 1.0))
-    ax.set_title(title, fontsize=12)
+    ax.set_title(plot_text(title), fontsize=12, parse_math=False, usetex=False)  # the user's text as typed
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.93)
     return fig, ax
 

@@ -28,17 +28,16 @@ from __future__ import annotations
 import csv
 import json
 import math
-import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import IO, Any
 from xml.etree import ElementTree as ET
 
-from overcon_cli.model.errors import escape_for_line, short_repr
-from overcon_cli.output.formats import dumps_json, write_report
+from overcon_cli.model.text import short_repr, terminal_text, xml_text
+from overcon_cli.output.formats import csv_row, dumps_json, write_report
 from overcon_cli.output.report import Column, Report, Table
 
-__all__ = ["BATCH_FORMATS", "BatchWriter", "Case", "github_escape", "safe_cells", "safe_text"]
+__all__ = ["BATCH_FORMATS", "BatchWriter", "Case", "github_escape", "safe_cells"]
 
 BATCH_FORMATS = ("table", "json", "jsonl", "csv", "markdown", "latex", "junit", "github")
 
@@ -98,7 +97,7 @@ class BatchWriter:
         elif self.fmt == "jsonl":
             self.out.write(_json_text(record, None, self.out) + "\n")
         elif self._csv is not None:
-            self._csv.writerow(Table("", self.columns, [safe_cells(row)]).cells()[0])
+            self._csv.writerow(csv_row(safe_cells(row)))
         elif self.fmt == "github":
             self._annotate(_safe_case(case))
         else:
@@ -153,39 +152,28 @@ class BatchWriter:
             skipped="0",
         )
         for c in self.cases:
-            tc = ET.SubElement(suite, "testcase", name=_xml_safe(c.name), classname=f"overcon.{self.suite}")
+            tc = ET.SubElement(suite, "testcase", name=xml_text(c.name), classname=f"overcon.{self.suite}")
             if c.file:
-                tc.set("file", _xml_safe(c.file))
+                tc.set("file", xml_text(c.file))
             if c.status in ("failure", "error"):
-                el = ET.SubElement(tc, c.status, message=_xml_safe(c.message), type=c.status)
-                el.text = _xml_safe(c.message)
+                el = ET.SubElement(tc, c.status, message=xml_text(c.message), type=c.status)
+                el.text = xml_text(c.message)
         ET.indent(suites)
         return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(suites, encoding="unicode") + "\n"
 
 
-def safe_text(text: str) -> str:
-    """``text`` with every control character escaped (``\\n``, ``\\r``, ``\\t``, ``\\x1b``,
-    ``\\u202e``, a lone surrogate as ``\\udcff``), never truncated; printable text is unchanged.
-
-    >>> safe_text("a\\x1b[31mb\\nc"), safe_text("[red]x \\u540d")
-    ('a\\\\x1b[31mb\\\\nc', '[red]x \\u540d')
-    """
-    if text.isprintable():
-        return text
-    return escape_for_line(text, 10 * len(text) + 1)
-
-
 def safe_cells(row: Sequence[Any]) -> list[Any]:
-    """A row whose strings are :func:`safe_text` (other values unchanged)."""
-    return [safe_text(x) if isinstance(x, str) else x for x in row]
+    """A row whose strings are :func:`~overcon_cli.model.text.terminal_text` (other values
+    unchanged)."""
+    return [terminal_text(x) if isinstance(x, str) else x for x in row]
 
 
 def _safe_case(case: Case) -> Case:
     return Case(
-        safe_text(case.name),
+        terminal_text(case.name),
         case.status,
-        safe_text(case.message),
-        None if case.file is None else safe_text(case.file),
+        terminal_text(case.message),
+        None if case.file is None else terminal_text(case.file),
     )
 
 
@@ -197,12 +185,6 @@ def _json_text(record: dict[str, Any], indent: int | None, out: IO[str] | None =
     except (ValueError, TypeError):
         record = _plain(record)
         text = dumps_json(record, indent=indent)
-    if _JSON_BREAKS.search(text):  # only inside strings: the escape is the same JSON value
-        text = _JSON_BREAKS.sub(lambda m: f"\\u{ord(m.group()):04x}", text)
-    try:
-        text.encode("utf-8")
-    except UnicodeEncodeError:  # a lone surrogate
-        text = text.encode("utf-8", "backslashreplace").decode("utf-8")
     encoding = getattr(out, "encoding", None)
     if isinstance(encoding, str) and not text.isascii():
         try:
@@ -212,14 +194,10 @@ def _json_text(record: dict[str, Any], indent: int | None, out: IO[str] | None =
     return text
 
 
-# characters JSON may hold raw that break lines for some readers (str.splitlines, JavaScript)
-_JSON_BREAKS = re.compile("[\x7f-\x9f\u2028\u2029]")
-
-
 def _plain(value: Any) -> Any:
     """JSON-ready data: non-finite floats become ``None``, unknown objects their (bounded) text."""
     if isinstance(value, dict):
-        return {safe_text(str(k)): _plain(v) for k, v in value.items()}
+        return {terminal_text(str(k)): _plain(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [_plain(v) for v in value]
     if isinstance(value, bool) or value is None or isinstance(value, (int, str)):
@@ -235,8 +213,3 @@ def _plain(value: Any) -> Any:
 
 def _indent(text: str) -> str:
     return "\n".join("  " + line for line in text.split("\n"))
-
-
-def _xml_safe(text: str) -> str:
-    """XML 1.0 cannot hold most control characters even escaped: show them as \\xNN."""
-    return "".join(ch if ch in "\t\n\r" or ord(ch) >= 32 else f"\\x{ord(ch):02x}" for ch in text)

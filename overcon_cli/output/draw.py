@@ -30,6 +30,7 @@ from matplotlib.patches import Circle, Patch, Polygon, Wedge
 
 from overcon_cli.kinematics.se3 import leg_links, legs_from_ground
 from overcon_cli.model.loop import link_joints
+from overcon_cli.model.text import mathtext_text
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -375,7 +376,8 @@ def draw_architecture(
     _joints(ax, n, motors, leg_joint)
     info = _centre_lines(n, mobility, ee_link, ground_link, notes)
     ax.text(0, 0, "\n".join(info), ha="center", va="center", fontsize=11, color="#333333", linespacing=1.6)
-    ax.set_title(title if title is not None else notation_text(blocks, ee_link), fontsize=14, pad=4)
+    head = title if title is not None else notation_text(blocks, ee_link)
+    ax.set_title(head, fontsize=14, pad=4, usetex=False)  # mathtext: the notation's overlines
     _legend(ax, blocks, ee_link, ground_link, bool(leg_joint), bool(motors))
     fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.15)
     plt.close(fig)
@@ -399,7 +401,10 @@ def draw_subject(
     elif not subject.certified:
         notes.append("not certified")
     blocks = [(b.kind, list(b.joints)) for b in subject.loop.blocks]
-    head = title if title is not None else f"{subject.id}:   " + notation_text(blocks, subject.ee_link)
+    if title is not None:  # the user's text, shown as typed (no mathtext, no control character)
+        head = mathtext_text(title)
+    else:
+        head = f"{mathtext_text(subject.id)}:   " + notation_text(blocks, subject.ee_link)
     return draw_architecture(
         blocks, subject.ee_link, path, ground_link=ground, title=head, mobility=subject.mobility, notes=notes
     )

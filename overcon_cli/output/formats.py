@@ -18,18 +18,23 @@ from __future__ import annotations
 import csv
 import json
 import math
-from collections.abc import Mapping
+import re
+from collections.abc import Mapping, Sequence
 from typing import IO, TYPE_CHECKING, Any
 
+from overcon_cli.model.text import csv_cell, markdown_text, terminal_text
 from overcon_cli.output.latex import PREAMBLE, latex_table
+from overcon_cli.output.report import cell_text
 
 if TYPE_CHECKING:
-    from overcon_cli.output.report import Report
+    from overcon_cli.output.report import Report, Table
 
 __all__ = [
     "REPORT_FORMATS",
+    "csv_row",
     "dumps_json",
     "params_yaml",
+    "terminal_report",
     "tidy",
     "write_csv",
     "write_json",
@@ -42,9 +47,30 @@ __all__ = [
 REPORT_FORMATS = ("table", "json", "jsonl", "csv", "markdown", "latex")
 
 
+# characters JSON may hold raw that break lines for some readers (str.splitlines, JavaScript)
+# or that a terminal takes for a control (C1: CSI, OSC)
+_JSON_BREAKS = re.compile("[\x7f-\x9f\u2028\u2029]")
+
+
 def dumps_json(data: Any, indent: int | None = 2) -> str:
-    """JSON text of plain data (non-ASCII kept, no NaN or infinity)."""
-    return json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False)
+    """JSON text of plain data (non-ASCII kept, no NaN or infinity).
+
+    Every control character is an escape: the C0 ones as JSON always writes them, DEL, the C1
+    controls and the Unicode line separators as ``\\uXXXX`` (so only ``\\n`` ends a line, and
+    a terminal shown the text acts on none of it), a lone surrogate as its ``\\udXXX`` escape
+    (the same JSON value, and text that UTF-8 can hold).
+
+    >>> dumps_json({"a": "\\x1b\\x9b\\u2028\\ud800"}, indent=None)
+    '{"a": "\\\\u001b\\\\u009b\\\\u2028\\\\ud800"}'
+    """
+    text = json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False)
+    if _JSON_BREAKS.search(text):  # only inside strings: the escape is the same JSON value
+        text = _JSON_BREAKS.sub(lambda m: f"\\u{ord(m.group()):04x}", text)
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:  # a lone surrogate
+        text = text.encode("utf-8", "backslashreplace").decode("utf-8")
+    return text
 
 
 def write_json(report: Report, out: IO[str]) -> None:
@@ -59,33 +85,41 @@ def write_jsonl(report: Report, out: IO[str]) -> None:
         out.write(dumps_json(item, indent=None) + "\n")
 
 
+def csv_row(values: Sequence[Any]) -> list[str]:
+    """The cells of one CSV row: each value as its table text, a string that a spreadsheet would
+    run as a formula guarded (:func:`~overcon_cli.model.text.csv_cell`); numbers, and strings
+    that are numbers, stay as they are.
+
+    >>> csv_row(["=HYPERLINK(1)", -1.5, "-1.5", float("-inf"), None, True])
+    ["'=HYPERLINK(1)", '-1.5', '-1.5', '-inf', '', 'yes']
+    """
+    return [csv_cell(v) if isinstance(v, str) else cell_text(v) for v in values]
+
+
 def write_csv(report: Report, out: IO[str]) -> None:
     """The report's one rectangular table as CSV: a header row, then one row per item."""
     t = report.csv or (report.tables[0] if report.tables else None)
     if t is None:
         return
     w = csv.writer(out, lineterminator="\n")
-    w.writerow([c.header for c in t.columns])
-    w.writerows([[x.replace("\n", " ") for x in row] for row in t.cells()])
-
-
-def _md(text: str) -> str:
-    return text.replace("\\", "\\\\").replace("|", "\\|").replace("\n", "<br>")
+    w.writerow(csv_row([c.header for c in t.columns]))
+    w.writerows(csv_row(row) for row in t.rows)
 
 
 def write_markdown(report: Report, out: IO[str]) -> None:
     """Each table as a GitHub-flavoured Markdown table under its bold title."""
+    md = markdown_text
     for t in report.tables:
-        out.write(f"**{_md(t.title)}**\n\n")
-        out.write("| " + " | ".join(_md(c.header) for c in t.columns) + " |\n")
+        out.write(f"**{md(t.title)}**\n\n")
+        out.write("| " + " | ".join(md(c.header) for c in t.columns) + " |\n")
         out.write("| " + " | ".join("---:" if c.justify == "right" else "---" for c in t.columns) + " |\n")
         for row in t.cells():
-            out.write("| " + " | ".join(_md(x) for x in row) + " |\n")
+            out.write("| " + " | ".join(md(x) for x in row) + " |\n")
         if t.caption:
-            out.write(f"\n{_md(t.caption)}\n")
+            out.write(f"\n{md(t.caption)}\n")
         out.write("\n")
     for line in report.notes:
-        out.write(f"> {_md(line)}\n")
+        out.write(f"> {md(line)}\n")
 
 
 def write_latex(report: Report, out: IO[str]) -> None:
@@ -122,8 +156,36 @@ def params_yaml(p: Any, typed: Mapping[str, str] | None = None) -> str:
     return "\n".join(lines) + "\n"
 
 
+def terminal_report(report: Report) -> Report:
+    """``report`` with every title, header, cell, caption and note made
+    :func:`~overcon_cli.model.text.terminal_text` (numbers and the record unchanged): what the
+    text formats write, whatever file or catalog the text came from.
+    """
+    from dataclasses import replace
+
+    def table(t: Table) -> Table:
+        rows = [[terminal_text(x) if isinstance(x, str) else x for x in row] for row in t.rows]
+        cols = [replace(c, header=terminal_text(c.header)) for c in t.columns]
+        return replace(
+            t, title=terminal_text(t.title), columns=cols, rows=rows, caption=terminal_text(t.caption)
+        )
+
+    return replace(
+        report,
+        tables=[table(t) for t in report.tables],
+        notes=[terminal_text(x) for x in report.notes],
+        csv=None if report.csv is None else table(report.csv),
+    )
+
+
 def write_report(report: Report, fmt: str, out: IO[str]) -> None:
-    """Write a whole report in one of :data:`REPORT_FORMATS` (``table`` goes through rich)."""
+    """Write a whole report in one of :data:`REPORT_FORMATS` (``table`` goes through rich).
+
+    Text formats get the report's text escaped (:func:`terminal_report`); JSON escapes itself
+    (:func:`dumps_json`).
+    """
+    if fmt not in ("json", "jsonl"):
+        report = terminal_report(report)
     if fmt == "table":
         from overcon_cli.output.render import write_table
 

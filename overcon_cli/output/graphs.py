@@ -21,12 +21,14 @@ True
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import networkx as nx
 
 from overcon_cli.model.errors import OutputError
+from overcon_cli.model.text import terminal_text, xml_text
 
 __all__ = [
     "GRAPH_FORMATS",
@@ -55,27 +57,28 @@ def from_json(text: str | dict[str, Any]) -> nx.Graph:
     return nx.node_link_graph(data, edges="edges" if "edges" in data else "links")
 
 
-def _scalar(v: Any) -> Any:
+def _scalar(v: Any, text: Callable[[str], str] = str) -> Any:
     if isinstance(v, (list, tuple)):
-        return "; ".join(str(x) for x in v)
+        return text("; ".join(str(x) for x in v))
     if v is None:
         return ""
-    return v
+    return text(v) if isinstance(v, str) else v
 
 
-def scalar_graph(g: nx.Graph) -> nx.Graph:
-    """A copy whose graph, node and edge attributes are all scalars (for GraphML and GML)."""
+def scalar_graph(g: nx.Graph, text: Callable[[str], str] = str) -> nx.Graph:
+    """A copy whose graph, node and edge attributes are all scalars (for GraphML and GML), each
+    string passed through ``text`` (GraphML: :func:`~overcon_cli.model.text.xml_text`)."""
     h = nx.Graph()
-    h.graph.update({k: _scalar(v) for k, v in g.graph.items()})
+    h.graph.update({k: _scalar(v, text) for k, v in g.graph.items()})
     for n, d in g.nodes(data=True):
-        h.add_node(n, **{k: _scalar(v) for k, v in d.items()})
+        h.add_node(n, **{k: _scalar(v, text) for k, v in d.items()})
     for a, b, d in g.edges(data=True):
-        h.add_edge(a, b, **{k: _scalar(v) for k, v in d.items()})
+        h.add_edge(a, b, **{k: _scalar(v, text) for k, v in d.items()})
     return h
 
 
 def _dot_quote(v: Any) -> str:
-    s = str(v).replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+    s = terminal_text(str(v), keep="\n").replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
     return f'"{s}"'
 
 
@@ -136,7 +139,7 @@ def graph_text(g: nx.Graph, fmt: str) -> str:
     (networkx's own writers)."""
     g = exported(g)
     if fmt == "graphml":
-        return "\n".join(nx.generate_graphml(scalar_graph(g), prettyprint=True)) + "\n"
+        return "\n".join(nx.generate_graphml(scalar_graph(g, xml_text), prettyprint=True)) + "\n"
     if fmt == "gml":
         return "\n".join(nx.generate_gml(scalar_graph(g))) + "\n"
     if fmt == "json":

@@ -1,4 +1,4 @@
-"""LaTeX text: escaping, and the paper's notation with real overlines.
+"""LaTeX text: the paper's notation with real overlines, and tables.
 
 The Unicode notation writes a parallel block as ``$̅$̅$̅`` (a combining overline on each joint);
 LaTeX gets ``\\overline{\\$\\$\\$}``, ``⊥`` becomes ``\\perp`` and the end-effector mark ``•``
@@ -6,14 +6,17 @@ becomes ``\\bullet``.
 
 >>> latex_notation("$\\u0305\\u2022$\\u0305$\\u0305-($$$)")
 '$\\\\overline{\\\\$\\\\bullet\\\\$\\\\$}$-$(\\\\$\\\\$\\\\$)$'
->>> latex_text("a_1 & 50%")
-'a\\\\_1 \\\\& 50\\\\%'
+
+Plain text is escaped by :func:`overcon_cli.model.text.latex_text` (re-exported here), text in
+math mode by :func:`~overcon_cli.model.text.latex_math`: whatever a catalog holds, it is text.
 """
 
 from __future__ import annotations
 
 import re
 from typing import TYPE_CHECKING
+
+from overcon_cli.model.text import latex_math, latex_text
 
 if TYPE_CHECKING:
     from overcon_cli.output.report import Column, Table
@@ -23,58 +26,16 @@ __all__ = ["PREAMBLE", "latex_cell", "latex_conditions", "latex_notation", "late
 _SYM = re.compile(r"(Sα|Cα|α|a|d)(\d+(?:,\d+)?)")
 _SYM_TEX = {"Sα": r"S\alpha", "Cα": r"C\alpha", "α": r"\alpha", "a": "a", "d": "d"}
 
-_SPECIAL = {
-    "\\": r"\textbackslash{}",
-    "&": r"\&",
-    "%": r"\%",
-    "$": r"\$",
-    "#": r"\#",
-    "_": r"\_",
-    "{": r"\{",
-    "}": r"\}",
-    "~": r"\textasciitilde{}",
-    "^": r"\textasciicircum{}",
-}
-_MATH = {
-    "α": r"$\alpha$",
-    "π": r"$\pi$",
-    "⊥": r"$\perp$",
-    "•": r"$\bullet$",
-    "²": r"$^2$",
-    "±": r"$\pm$",
-    "·": r"$\cdot$",
-    "√": r"$\surd$",
-    "≡": r"$\equiv$",
-    "−": "-",
-}
 _MATH_IN = {
     "π": r"\pi ",
     "²": "^2",
     "±": r"\pm ",
-    "%": r"\%",
     "·": r"\cdot ",
     "√": r"\surd ",
     "≡": r"\equiv ",
     "−": "-",
 }
 _OVER = "\u0305"
-
-
-def latex_text(text: str) -> str:
-    """Escape LaTeX's special characters; Greek and a few symbols go to math mode."""
-    out = []
-    for ch in text:
-        if ch in _SPECIAL:
-            out.append(_SPECIAL[ch])
-        elif ch in _MATH:
-            out.append(_MATH[ch])
-        elif ch == _OVER:
-            continue
-        elif ord(ch) < 32:
-            out.append(" ")
-        else:
-            out.append(ch)
-    return "".join(out)
 
 
 def latex_notation(text: str) -> str:
@@ -98,12 +59,12 @@ def latex_notation(text: str) -> str:
         if text[i] == "(":
             j = text.find(")", i)
             inner = text[i + 1 : j] if j > 0 else text[i + 1 :]
-            body = inner.replace("$", r"\$").replace("•", r"\bullet").replace("⊥", r"\perp")
+            body = latex_math(inner).replace("•", r"\bullet").replace("⊥", r"\perp")
             out.append(f"$({body})$")
             i = (j + 1) if j > 0 else len(text)
             continue
         ch = text[i]
-        out.append({"$": r"$\$$", "•": r"$\bullet$", "⊥": r"$\perp$", "{": r"\{", "}": r"\}"}.get(ch, ch))
+        out.append({"$": r"$\$$", "•": r"$\bullet$", "⊥": r"$\perp$"}.get(ch) or latex_text(ch))
         i += 1
     return "".join(out)
 
@@ -113,10 +74,12 @@ def latex_conditions(text: str) -> str:
 
     >>> print(latex_conditions("α12 = α23 = 0; a12/Sα12 = a23/Sα23"))
     $\alpha_{12} = \alpha_{23} = 0$; $a_{12}/S\alpha_{12} = a_{23}/S\alpha_{23}$
+    >>> print(latex_conditions("a12 = 0}\\input{x}%"))
+    $a_{12} = 0\}\backslash{}input\{x\}\%$
     """
     items = []
     for item in text.split("; "):
-        body = _SYM.sub(lambda m: f"{_SYM_TEX[m.group(1)]}_{{{m.group(2)}}}", item)
+        body = _SYM.sub(lambda m: f"{_SYM_TEX[m.group(1)]}_{{{m.group(2)}}}", latex_math(item))
         body = "".join(_MATH_IN.get(ch, ch) for ch in body)
         items.append(f"${body}$")
     return "; ".join(items)

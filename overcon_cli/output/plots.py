@@ -33,6 +33,7 @@ from matplotlib.patches import Patch
 from numpy.typing import NDArray
 
 from overcon_cli.kinematics.se3 import wrap_deg
+from overcon_cli.model.text import plot_text
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -266,7 +267,8 @@ def _single(name: str, tr: Any, path: Path, title: str | None) -> Path:
     axes[0].set_title("joint angle α35")
     axes[1].set_title("joint angle α57")
     axes[2].set_title("closure residual")
-    fig.suptitle(f"{title or 'RRRS closure'} — {name}: {_summary(tr)}", fontsize=12)
+    head = plot_text(f"{title or 'RRRS closure'} — {name}: {_summary(tr)}")
+    fig.suptitle(head, fontsize=12, parse_math=False, usetex=False)  # file names as they are
     fig.tight_layout()
     return _save(fig, path)
 
@@ -317,7 +319,14 @@ def plot_rrrs(
     for r, (name, tr) in enumerate(closures):
         _panel_row(axes[r], tr, False)
         axes[r, 0].set_ylabel(
-            f"{name}\n{_summary(tr)}", fontsize=8, rotation=0, ha="right", va="center", labelpad=8
+            plot_text(f"{name}\n{_summary(tr)}"),
+            fontsize=8,
+            rotation=0,
+            ha="right",
+            va="center",
+            labelpad=8,
+            parse_math=False,
+            usetex=False,
         )
         for c in range(3):
             axes[r, c].tick_params(labelsize=7)
@@ -330,6 +339,7 @@ def plot_rrrs(
     asm = any(_assemblies(tr) for _, tr in closures)
     handles = _legend_handles(nb, tol, asm)
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=9, frameon=False)
-    fig.suptitle(f"{title or 'RRRS closure'} of {rows} linkages (one row per file)", fontsize=12)
+    head = plot_text(f"{title or 'RRRS closure'} of {rows} linkages (one row per file)")
+    fig.suptitle(head, fontsize=12, parse_math=False, usetex=False)
     fig.tight_layout(rect=(0.0, 0.05, 1.0, 1.0))
     return [_save(fig, path)]

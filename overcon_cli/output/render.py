@@ -1,6 +1,8 @@
 """Rich rendering of reports on a terminal or a pipe; progress bars on stderr.
 
-No user text is ever interpreted as markup: every cell is a :class:`rich.text.Text`.
+No user text is ever interpreted as markup: every cell is a :class:`rich.text.Text`, and the
+report's text arrives escaped (:func:`overcon_cli.output.formats.terminal_report`). A closed or
+unwritable stderr never stops a run: the progress bar is shown only on a terminal.
 Only this module and :mod:`overcon_cli.cli` import rich.
 """
 
@@ -16,7 +18,7 @@ from overcon_cli.output.layout import BORDER_END, BORDER_PER_COLUMN, fit_widths,
 if TYPE_CHECKING:
     from overcon_cli.output.report import Report
 
-__all__ = ["progress", "screen_width", "write_table"]
+__all__ = ["is_terminal", "progress", "screen_width", "write_table"]
 
 
 def screen_width(out: IO[str]) -> int | None:
@@ -27,9 +29,18 @@ def screen_width(out: IO[str]) -> int | None:
     cols = os.environ.get("COLUMNS", "")
     if cols.isdigit() and int(cols) > 0:
         return int(cols)
-    if hasattr(out, "isatty") and out.isatty():
+    if is_terminal(out):
         return shutil.get_terminal_size().columns
     return None
+
+
+def is_terminal(stream: object) -> bool:
+    """Whether ``stream`` is a terminal; False for ``None`` (a closed standard stream, as after
+    ``2>&-``) and for a stream that cannot tell (closed, or without ``isatty``)."""
+    try:
+        return bool(stream.isatty())  # type: ignore[attr-defined]
+    except (AttributeError, ValueError, OSError):
+        return False
 
 
 def _console(out: IO[str], width: int | None = None) -> Any:
@@ -129,7 +140,7 @@ class _Bar:
 @contextmanager
 def progress(total: int | None, label: str, delay: float = 1.0) -> Iterator[_Bar]:
     """A progress bar on stderr: only on a terminal, and only for runs longer than ``delay`` s."""
-    bar = _Bar(total, label, sys.stderr.isatty(), delay)
+    bar = _Bar(total, label, is_terminal(sys.stderr), delay)
     try:
         yield bar
     finally:

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from overcon_cli.design.sweep import OUTCOMES
+from overcon_cli.model.text import plot_text
 from overcon_cli.output.report import Column, Report, Table
 
 if TYPE_CHECKING:
@@ -45,7 +46,7 @@ def summary(spec: SweepSpec, run: SweepRun) -> Report:
 
 def _labels(spec: SweepSpec, i: int) -> str:
     key = spec.varies[i].key
-    return f"{key} (deg)" if key.startswith("alpha") or key == "phi" else key
+    return plot_text(f"{key} (deg)" if key.startswith("alpha") or key == "phi" else key)
 
 
 def _extent(spec: SweepSpec, i: int) -> tuple[float, float]:
@@ -116,7 +117,7 @@ def plot_map(spec: SweepSpec, codes: Any, counts: dict[str, int], path: str | Pa
                 continue
             _panel(ax, spec, panels[k], cmap, norm)
             if len(panels) > 1:
-                ax.set_title(f"{spec.varies[2].key} = {spec.varies[2].value(k):g}", fontsize=9)
+                ax.set_title(plot_text(f"{spec.varies[2].key} = {spec.varies[2].value(k):g}"), fontsize=9)
         shown = [(o, c) for o, c in zip(OUTCOMES, COLOURS, strict=True) if counts.get(o)]
         fig.legend(
             handles=[Patch(color=c, label=f"{o} ({counts[o]})") for o, c in shown],
@@ -124,7 +125,7 @@ def plot_map(spec: SweepSpec, codes: Any, counts: dict[str, int], path: str | Pa
             ncols=min(len(shown), 3) or 1,
             fontsize=9,
         )
-        fig.suptitle(_title(spec), fontsize=11)
+        fig.suptitle(plot_text(_title(spec)), fontsize=11)
         fig.savefig(path, dpi=110)
         plt.close(fig)
     return path

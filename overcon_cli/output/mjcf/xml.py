@@ -2,10 +2,12 @@
 
 Only :mod:`xml.etree.ElementTree` is used; nothing here imports mujoco.
 
+Text from the user (a params ``name``, a catalog id) enters the document escaped for XML
+(:func:`~overcon_cli.model.text.xml_text` in attributes, ``xml_comment`` in the comment): it
+can neither leave the comment nor hold a character an XML reader refuses.
+
 >>> fmt([1.0, -0.0, 1e-16, 0.1 + 0.2])
 '1 0 0 0.3'
->>> comment_safe("a -- b\\n")
-'a - - b '
 """
 
 from __future__ import annotations
@@ -18,11 +20,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from overcon_cli.kinematics.se3 import model_size, quat_from_matrix
+from overcon_cli.model.text import terminal_text, xml_comment, xml_text
 from overcon_cli.output.mjcf.bodies import Body, Geom, Site, bodies
 from overcon_cli.output.mjcf.plan import TreePlan, plan_tree
 from overcon_cli.output.mjcf.spec import RGBA_SITE, ModelSpec, SolverSettings
 
-__all__ = ["comment_safe", "fmt", "mjcf_document"]
+__all__ = ["fmt", "mjcf_document"]
 
 FArray = NDArray[np.float64]
 
@@ -34,14 +37,6 @@ def fmt(v: ArrayLike) -> str:
         s = f"{x:.15g}" if abs(x) > 1e-13 else "0"  # round-off noise of the frame algebra
         out.append("0" if s == "-0" else s)
     return " ".join(out)
-
-
-def comment_safe(text: str) -> str:
-    """Text that may stand inside an XML comment (no ``--``, no control characters)."""
-    out = "".join(c if c.isprintable() else " " for c in text)
-    while "--" in out:
-        out = out.replace("--", "- -")
-    return out
 
 
 def _options(mj: ET.Element, solver: SolverSettings, size: float, centre: FArray) -> None:
@@ -188,14 +183,14 @@ def _comment(spec: ModelSpec, plan: TreePlan, size: float) -> ET.Element[Any]:
         cut = f"; cut at joint {plan.cut} (two connects along its axis)"
     else:
         cut = f"; link {plan.cut} split in two bodies held by a weld"
-    return ET.Comment(
-        f" {spec.name}: {spec.n}-joint loop, ground link {spec.ground}"
+    text = (
+        f"{spec.name}: {spec.n}-joint loop, ground link {spec.ground}"
         + (f", end effector link {spec.ee}" if spec.ee is not None else "")
         + cut
         + f"; model size {size:.6g}; qpos0 is the witness configuration"
-        + (f"; {comment_safe(spec.note)}" if spec.note else "")
-        + " "
+        + (f"; {spec.note}" if spec.note else "")
     )
+    return ET.Comment(f" {xml_comment(terminal_text(text))} ")
 
 
 def mjcf_document(spec: ModelSpec) -> str:
@@ -212,7 +207,7 @@ def mjcf_document(spec: ModelSpec) -> str:
     size = model_size(spec.sites)
     plan = plan_tree(spec.n, spec.ground, spec.kinds, spec.actuated, spec.closure, spec.cut)
     bs = bodies(spec, plan, size)
-    mj = ET.Element("mujoco", model=spec.name)
+    mj = ET.Element("mujoco", model=xml_text(spec.name))
     centre = 0.5 * (spec.sites.min(axis=0) + spec.sites.max(axis=0))
     _options(mj, spec.solver, size, centre)
     world = ET.SubElement(mj, "worldbody")
