@@ -141,12 +141,21 @@ def _pool(jobs: int, context: Any, fn_module: str) -> Any:
 def _stop(pool: Any) -> None:
     """Stop ``pool`` now: cancel what has not started, terminate the workers."""
     procs = list(getattr(pool, "_processes", {}).values())
+    results = getattr(pool, "_result_queue", None)  # shutdown() forgets it
     pool.shutdown(wait=False, cancel_futures=True)
     for p in procs:
         if p.is_alive():
             p.terminate()
     for p in procs:
         p.join(5)
+    # A worker killed while it sent a result (SIGTERM to the process group, as ``timeout``
+    # sends it) leaves the pool's manager thread reading the rest of that message forever, and
+    # the interpreter joins that thread at exit: with this process's copy of the pipe's write
+    # end closed too, no writer is left and the read ends.
+    writer = getattr(results, "_writer", None)
+    if writer is not None and not any(p.is_alive() for p in procs):
+        with contextlib.suppress(OSError):
+            writer.close()
 
 
 def _flip(on_crash: Callable[[T, str], R], why: str, item: T) -> R:

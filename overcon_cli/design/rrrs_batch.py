@@ -209,6 +209,36 @@ class Tally:
         return 1 if self.not_mobile else 0
 
 
+def _yaml_files(top: str, unreadable: list[OSError]) -> Iterator[str]:
+    """The YAML files under ``top`` in ``os.walk``'s order with sorted names (a directory's
+    files, then its subdirectories, each in turn), on a stack of this walk's own: a tree of any
+    depth is walked whole (``os.walk`` recurses, and stops at Python's recursion limit).
+    Symbolic links to directories are not followed; a directory that cannot be read is added to
+    ``unreadable`` and the walk goes on.
+    """
+    stack = [top]
+    while stack:
+        root = stack.pop()
+        try:
+            with os.scandir(root) as it:
+                entries = list(it)
+        except OSError as exc:
+            unreadable.append(exc)
+            continue
+        subdirs = []
+        for e in sorted(entries, key=lambda e: e.name):
+            try:
+                is_dir = e.is_dir()
+            except OSError:
+                is_dir = False
+            if is_dir:
+                if not e.is_symlink():
+                    subdirs.append(e.path)
+            elif e.name.endswith(YAML_SUFFIXES):
+                yield str(Path(root) / e.name)
+        stack.extend(reversed(subdirs))
+
+
 def expand_inputs(args: Sequence[str], recursive: bool) -> Iterator[tuple[str, str | None]]:
     """The inputs of ``check-rrrs`` as ``(source, problem)``: each argument, ``-`` for stdin, a
     directory's YAML files with ``recursive`` (sorted, symbolic links to directories not
@@ -226,12 +256,9 @@ def expand_inputs(args: Sequence[str], recursive: bool) -> Iterator[tuple[str, s
             continue
         found = 0
         unreadable: list[OSError] = []
-        for root, dirs, files in os.walk(arg, onerror=unreadable.append, followlinks=False):
-            dirs.sort()
-            for name in sorted(files):
-                if name.endswith(YAML_SUFFIXES):
-                    found += 1
-                    yield str(Path(root) / name), None
+        for path in _yaml_files(arg, unreadable):
+            found += 1
+            yield path, None
         for err in unreadable:
             where = str(err.filename) if err.filename is not None else arg
             yield where, f"cannot read the directory ({err.strerror or err})"

@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from overcon_cli.model.errors import DependencyError, OutputError, escape_for_line
+from overcon_cli.model.text import csv_cell
 
 if TYPE_CHECKING:
     from overcon_cli.design.sweep import Partition, SweepSpec
@@ -201,8 +202,8 @@ def _csv_bytes(cols: Sequence[str], records: Sequence[Mapping[str, Any]]) -> byt
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(cols)
-    for r in records:
-        w.writerow(["" if (v := cell(r.get(c))) is None else v for c in cols])
+    for r in records:  # a text cell a spreadsheet would run as a formula gets a leading '
+        w.writerow([csv_cell(v) if isinstance(v := r.get(c), str) else cell(v) or "" for c in cols])
     return buf.getvalue().encode("utf-8")
 
 

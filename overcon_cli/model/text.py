@@ -11,8 +11,8 @@ terminal_text      every control, format (bidi, zero-width, BOM), surrogate, pri
                    ``\\xNN``, ``\\uNNNN`` or ``\\UNNNNNNNN`` (nothing a terminal interprets)
 escape_for_line    :func:`terminal_text` of a message part, cut to a length (``…``)
 short_repr         a bounded one-line description of any value (quoted strings)
-xml_text           the characters XML 1.0 cannot hold (C0 controls but tab, LF and CR; lone
-                   surrogates; U+FFFE, U+FFFF) and the other controls (DEL, C1) as escapes
+xml_text           the characters XML 1.0 cannot hold (C0 controls but tab and LF; lone
+                   surrogates; U+FFFE, U+FFFF) and the other controls (CR, DEL, C1) as escapes
 xml_comment        :func:`xml_text` that can never end a comment: no ``--``, no final ``-``
 csv_cell           a text cell a spreadsheet would run as a formula (first character ``=``,
                    ``+``, ``-``, ``@``, tab or CR) gets a leading ``'``; numbers stay numbers
@@ -200,21 +200,23 @@ def short_repr(value: object, limit: int = VALUE_LIMIT) -> str:
 
 
 # XML 1.0 Char is #x9 | #xA | #xD | [#x20-#xD7FF] | [#xE000-#xFFFD] | [#x10000-#x10FFFF];
-# DEL and the C1 controls are allowed there but shown too (no reader or viewer needs them raw)
-_NOT_XML = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\ud800-\udfff\ufffe\uffff]")
+# DEL and the C1 controls are allowed there but shown too (no reader or viewer needs them raw),
+# and CR, which a reader turns into LF in text and comments
+_NOT_XML = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\ud800-\udfff\ufffe\uffff]")
 
 
 def xml_text(text: str) -> str:
-    """``text`` that any XML 1.0 reader accepts in an attribute or element (after the writer's
-    own ``&<>"`` escaping): the characters XML cannot hold, and DEL and the C1 controls, as
-    ``\\xNN`` / ``\\uNNNN`` escapes; tab, newline, carriage return and the rest unchanged.
+    """``text`` that any XML 1.0 reader accepts, and reads back as it is, in an attribute, an
+    element or a comment (after the writer's own ``&<>"`` escaping): the characters XML cannot
+    hold, carriage return, DEL and the C1 controls as ``\\r`` / ``\\xNN`` / ``\\uNNNN``
+    escapes; tab, newline and the rest unchanged.
 
     Examples
     --------
-    >>> xml_text("a\\x01b\\ufffe\\ud800 \\u540d\\n")
-    'a\\\\x01b\\\\ufffe\\\\ud800 \\u540d\\n'
+    >>> xml_text("a\\x01b\\ufffe\\ud800\\r \\u540d\\n")
+    'a\\\\x01b\\\\ufffe\\\\ud800\\\\r \\u540d\\n'
     """
-    return _NOT_XML.sub(lambda m: _code(m.group()), text)
+    return _NOT_XML.sub(lambda m: _escape_char(m.group()), text)
 
 
 def xml_comment(text: str) -> str:

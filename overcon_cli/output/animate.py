@@ -378,6 +378,19 @@ def animate_loop(
     return _save(fig, scene, len(frames), Path(path), fps, title)
 
 
+def _save_still(fig: Figure, path: str | Path) -> None:
+    """Write a still picture; a failure that names no file (a full disk) names ``path``, so that
+    the error of ``animate --still`` is about the still, not the animation."""
+    try:
+        fig.savefig(path, dpi=STILL_DPI)
+    except OSError as exc:
+        if exc.filename is None:
+            exc.filename = str(path)
+        raise
+    finally:
+        plt.close(fig)
+
+
 def draw_frame(
     frames: Sequence[Frame],
     ee_link: int | None,
@@ -395,8 +408,7 @@ def draw_frame(
     fig, scene = _loop_scene(frames, ee_link, ground_link, title, elev, azim, labels, motors)
     scene.update(index)
     path = Path(path)
-    fig.savefig(path, dpi=STILL_DPI)
-    plt.close(fig)
+    _save_still(fig, path)
     return path
 
 
@@ -445,8 +457,7 @@ def animate_rrrs(
     if still is not None:
         fig, scene = _rrrs_scene(lf, title, elev, azim)
         scene.update(still_index)
-        fig.savefig(still, dpi=STILL_DPI)
-        plt.close(fig)
+        _save_still(fig, still)
     fig, scene = _rrrs_scene(lf, title, elev, azim)
     return _save(fig, scene, len(lf), Path(path), fps, title)
 

@@ -7,6 +7,7 @@ from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 
+from overcon_cli.model.text import csv_cell
 from overcon_cli.output.batch import BatchWriter, Case
 from overcon_cli.output.report import Column
 
@@ -87,6 +88,7 @@ class TraceFile:
         """Append one closure's samples; False (and ``error`` set) when writing failed."""
         if self.fh is None:
             return not self.error
+        file = csv_cell(file)  # a name a spreadsheet would run as a formula gets a leading '
         try:
             deg = np.degrees(c.alpha13)
             for bi, b in enumerate(c.branches):
