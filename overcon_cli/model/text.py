@@ -18,7 +18,7 @@ csv_cell           a text cell a spreadsheet would run as a formula (first chara
                    ``+``, ``-``, ``@``, tab or CR) gets a leading ``'``; numbers stay numbers
 markdown_text      Markdown table text: ``\\ | < > * _ ` [ ] $`` backslash-escaped
 latex_text         LaTeX's special characters escaped, a few symbols as math
-latex_math         the same inside math mode (``\\backslash``, ``\\{``, ``\\sim``, ...)
+latex_math         the same inside math mode (``\\backslash``, ``\\{``, ``\\$``; ``^`` kept)
 plot_text          matplotlib text drawn with mathtext off: controls shown, newlines kept
 mathtext_text      :func:`plot_text` inside a string matplotlib parses as mathtext: ``$`` is
                    ``\\$``
@@ -42,6 +42,7 @@ import re
 import unicodedata
 
 __all__ = [
+    "LATEX_SYMBOLS",
     "csv_cell",
     "escape_for_line",
     "latex_math",
@@ -280,18 +281,19 @@ _LATEX_SPECIAL = {
     "~": r"\textasciitilde{}",
     "^": r"\textasciicircum{}",
 }
-_LATEX_MATH = {
-    "α": r"$\alpha$",
-    "π": r"$\pi$",
-    "⊥": r"$\perp$",
-    "•": r"$\bullet$",
-    "²": r"$^2$",
-    "±": r"$\pm$",
-    "·": r"$\cdot$",
-    "√": r"$\surd$",
-    "≡": r"$\equiv$",
-    "−": "-",
+LATEX_SYMBOLS = {
+    "α": r"\alpha",
+    "π": r"\pi",
+    "⊥": r"\perp",
+    "•": r"\bullet",
+    "²": "^2",
+    "±": r"\pm",
+    "·": r"\cdot",
+    "√": r"\surd",
+    "≡": r"\equiv",
 }
+"""The symbols of the notation and the conditions as LaTeX math (the minus sign ``−`` is ``-``)."""
+_LATEX_MATH = {**{k: f"${v}$" for k, v in LATEX_SYMBOLS.items()}, "−": "-"}
 _OVERLINE = "\u0305"
 
 
@@ -312,22 +314,18 @@ def latex_text(text: str) -> str:
     return "".join(out)
 
 
-_LATEX_MATH_SPECIAL = {
-    **_LATEX_SPECIAL,
-    "\\": r"\backslash{}",
-    "~": r"\sim{}",
-    "^": r"\wedge{}",
-}
+_LATEX_MATH_SPECIAL = {**_LATEX_SPECIAL, "\\": r"\backslash{}", "~": r"\sim{}", "^": "^"}
 
 
 def latex_math(text: str) -> str:
-    r"""Escape LaTeX's special characters for math mode (after :func:`terminal_text`); other
-    characters, the Greek letters the caller turns into commands included, are unchanged.
+    r"""Escape LaTeX's special characters for math mode (after :func:`terminal_text`): nothing
+    can leave math mode, start a command, a group, a comment or an alignment; ``^`` keeps its
+    meaning (an exponent) and the symbols the caller turns into commands are unchanged.
 
     Examples
     --------
-    >>> print(latex_math("a_1 = {x}^\\ ~ $"))
-    a\_1 = \{x\}\wedge{}\backslash{} \sim{} \$
+    >>> print(latex_math("a_1 = {x}^2 \\input ~ $%"))
+    a\_1 = \{x\}^2 \backslash{}input \sim{} \$\%
     """
     return "".join(_LATEX_MATH_SPECIAL.get(ch, ch) for ch in terminal_text(text))
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 import re
 from typing import TYPE_CHECKING
 
-from overcon_cli.model.text import latex_math, latex_text
+from overcon_cli.model.text import LATEX_SYMBOLS, latex_math, latex_text
 
 if TYPE_CHECKING:
     from overcon_cli.output.report import Column, Table
@@ -26,15 +26,7 @@ __all__ = ["PREAMBLE", "latex_cell", "latex_conditions", "latex_notation", "late
 _SYM = re.compile(r"(Sα|Cα|α|a|d)(\d+(?:,\d+)?)")
 _SYM_TEX = {"Sα": r"S\alpha", "Cα": r"C\alpha", "α": r"\alpha", "a": "a", "d": "d"}
 
-_MATH_IN = {
-    "π": r"\pi ",
-    "²": "^2",
-    "±": r"\pm ",
-    "·": r"\cdot ",
-    "√": r"\surd ",
-    "≡": r"\equiv ",
-    "−": "-",
-}
+_MATH_IN = {**{k: v if k == "²" else v + " " for k, v in LATEX_SYMBOLS.items()}, "−": "-"}
 _OVER = "\u0305"
 
 
