@@ -13,7 +13,18 @@ import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "overcon_cli"
 LAYERS = ["model", "kinematics", "data", "design", "output", "cli"]
-MODEL_ORDER = ["text", "errors", "html", "types", "loop", "notation", "conditions", "chain", "mobility", "rrrs"]
+MODEL_ORDER = [
+    "text",
+    "errors",
+    "html",
+    "types",
+    "loop",
+    "notation",
+    "conditions",
+    "chain",
+    "mobility",
+    "rrrs",
+]
 
 
 def _imports(path: Path) -> set[str]:
