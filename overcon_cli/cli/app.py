@@ -290,9 +290,9 @@ def cli(ctx: click.Context) -> None:
 
 def register() -> None:
     """Attach every command module's commands to :data:`cli`."""
-    from overcon_cli.cli import catalog_cmds, design_cmds, export_cmds, rrrs_cmds, sweep_cmds
+    from overcon_cli.cli import atlas_cmds, catalog_cmds, design_cmds, export_cmds, rrrs_cmds, sweep_cmds
 
-    for module in (catalog_cmds, design_cmds, rrrs_cmds, export_cmds, sweep_cmds):
+    for module in (catalog_cmds, design_cmds, rrrs_cmds, export_cmds, sweep_cmds, atlas_cmds):
         for command in module.COMMANDS:
             cli.add_command(command)
 

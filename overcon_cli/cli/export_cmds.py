@@ -243,11 +243,19 @@ def draw_cmd(ident: str, out: str, ground_text: str | None, title: str | None, s
     default=None,
     help="Also write the first frame (the exported configuration) as a picture (.png, .svg, .pdf).",
 )
+@click.option("--autoplay", is_flag=True, help="An .html animation starts playing when it is opened.")
 @ground_option
 @seed_option
 @common
 def animate_cmd(
-    target: str, out: str, frames: int, fps: int, still: str | None, ground: int | None, seed: int
+    target: str,
+    out: str,
+    frames: int,
+    fps: int,
+    still: str | None,
+    autoplay: bool,
+    ground: int | None,
+    seed: int,
 ) -> None:
     """Animate a bonding (its certified witness geometry) or an RRRS linkage along its motion.
 
@@ -274,7 +282,9 @@ def animate_cmd(
     g = subject.pick_ground(ground)
     from overcon_cli.output.animate import animate_subject
 
-    count = _saving(out, animate_subject, subject, out, frames, ground=g, fps=fps, still=still)
+    count = _saving(
+        out, animate_subject, subject, out, frames, ground=g, fps=fps, still=still, autoplay=autoplay
+    )
     st.info(f"wrote {out}: {count} frames of {subject.id}")
 
 

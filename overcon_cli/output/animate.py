@@ -8,8 +8,10 @@ sites stay fixed in the links when the given points move with them).  The end-ef
 thick orange, the ground link thick dark grey; the view limits are fixed over the motion.
 
 Formats by extension: ``.gif`` (pillow writer), ``.html`` (one file, the frames embedded as
-base64 PNG by :meth:`matplotlib.animation.Animation.to_jshtml`: opens offline), ``.mp4`` (needs
-ffmpeg on PATH; otherwise :class:`RuntimeError` names the alternatives).
+base64 PNG by :meth:`matplotlib.animation.Animation.to_jshtml`: opens offline, its buttons are
+inline SVG icons that render with any font, optionally playing on open), ``.mp4`` (needs ffmpeg on
+PATH; otherwise :class:`RuntimeError` names the alternatives). Each joint's number is drawn on the
+joint itself, so it moves with it and stays readable in every frame.
 """
 
 from __future__ import annotations
@@ -39,7 +41,18 @@ if TYPE_CHECKING:
 
     from overcon_cli.design.subjects import Subject
 
-__all__ = ["animate_loop", "animate_rrrs", "animate_subject", "draw_frame", "loop_sites"]
+__all__ = [
+    "animate_loop",
+    "animate_rrrs",
+    "animate_subject",
+    "axis_segment",
+    "common_points",
+    "draw_frame",
+    "html_document",
+    "link_legs",
+    "loop_sites",
+    "rrrs_loop_frames",
+]
 
 FArray = NDArray[np.float64]
 Frame = tuple[ArrayLike, ArrayLike]
@@ -53,24 +66,26 @@ BALL_COLOUR = "#805ad5"
 COMMON_COLOUR = "#6b46c1"
 STILL_DPI = 130
 SUFFIXES = (".gif", ".html", ".mp4")
-# to_jshtml links Font Awesome from a CDN for its button icons; replaced by unicode glyphs so the
-# page needs no network
-_ICONS = {
-    "fast-backward": "⏮",
-    "step-backward": "⏴",
-    "play": "▶",
-    "pause": "⏸",
-    "step-forward": "⏵",
-    "fast-forward": "⏭",
-    "minus": "−",
-    "plus": "+",
+# to_jshtml links Font Awesome from a CDN for its button icons: each icon becomes an inline SVG
+# (drawn shapes render with any font, and nothing is fetched)
+_ICON_PATHS = {
+    "fast-backward": "M15 2 9 8l6 6zM9 2 3 8l6 6zM1 2h2v12H1z",
+    "step-backward": "M13 2 5 8l8 6zM3 2h2v12H3z",
+    "play-backward": "M12 2 2 8l10 6z",
+    "play": "M4 2l10 6-10 6z",
+    "pause": "M3 2h4v12H3zM9 2h4v12H9z",
+    "step-forward": "M3 2l8 6-8 6zM11 2h2v12h-2z",
+    "fast-forward": "M1 2l6 6-6 6zM7 2l6 6-6 6zM13 2h2v12h-2z",
+    "minus": "M2 7h12v2H2z",
+    "plus": "M7 2h2v5h5v2H9v5H7V9H2V7h5z",
 }
-_ICON_CSS = (
-    "<style>.fa{font-style:normal;font-family:sans-serif}"
-    + "".join(f".fa-{k}:before{{content:'{v}'}}" for k, v in _ICONS.items())
-    + (".fa-flip-horizontal{display:inline-block;transform:scaleX(-1)}</style>")
-)
+_ICON = re.compile(r'<i class="fa fa-([a-z-]+)( fa-flip-horizontal)?"></i>')
 _CDN_LINK = re.compile(r"<link[^>]*font-awesome[^>]*>", re.S)
+_ANIM_ID = re.compile(r'id="_anim_img([0-9a-f]+)"')
+_ICON_CSS = (
+    "<style>.anim-buttons button{display:inline-flex;align-items:center;justify-content:center;"
+    "min-width:2.2em;min-height:2em}.anim-icon{width:16px;height:16px}</style>"
+)
 
 
 def loop_sites(frames: Sequence[Frame], offset: float = 0.3) -> tuple[list[FArray], list[FArray], float]:
@@ -121,7 +136,7 @@ class _Scene:
         self.n = n
         self.half = 0.16 * size
         self.links: list[Any] = []
-        leg_of = _leg_links(n, ee_link, ground_link)
+        leg_of = link_legs(n, ee_link, ground_link)
         for link in range(1, n + 1):
             if link == ee_link:
                 kw: dict[str, Any] = {"color": EE_COLOUR, "lw": 5.0, "zorder": 5}
@@ -144,10 +159,11 @@ class _Scene:
         self.motor_pins: Any = ax.plot([], [], [], "o", ms=8, color=MOTOR_COLOUR, mec="k", zorder=8)[0]
         ax3: Any = ax
         self.texts: list[Any] = [
-            ax3.text(0, 0, 0, str(j + 1), fontsize=9, color="#1a202c") if labels else None for j in range(n)
+            ax3.text(0, 0, 0, str(j + 1), **_label_style(j in self.motors)) if labels else None
+            for j in range(n)
         ]
         self.ball = ball
-        self.common = _common_points(given[0], size, ball) if given is not None else []
+        self.common = common_points(given[0], size, ball) if given is not None else []
         self.centres: Any = ax.plot(
             [], [], [], "x", ms=9, mew=2.2, color=COMMON_COLOUR, zorder=8, label="common point"
         )[0]
@@ -159,24 +175,16 @@ class _Scene:
             a, b = s[link - 1], s[link % n]
             self.links[link - 1].set_data_3d([a[0], b[0]], [a[1], b[1]], [a[2], b[2]])
         for j in range(n):
-            tip = s[j]
             if j + 1 in self.ball or d is None:
                 self.axes[j].set_data_3d([s[j, 0]], [s[j, 1]], [s[j, 2]])
             else:
-                u = d[j] * self.half
-                a, b = s[j] - u, s[j] + u
-                if self.given is not None:
-                    g = self.given[k][j]
-                    v = s[j] - g
-                    if np.linalg.norm(v) > 1e-9 * self.size:  # shifted: reach the common point
-                        a, b = g - 0.15 * v, s[j] + self.half * v / np.linalg.norm(v)
+                g = self.given[k][j] if self.given is not None else None
+                a, b = axis_segment(s[j], d[j], g, self.half, self.size)
                 self.axes[j].set_data_3d([a[0], b[0]], [a[1], b[1]], [a[2], b[2]])
-                tip = b
             t = self.texts[j]
-            if t is not None:
-                q = tip + 0.15 * (tip - s[j]) + 0.03 * self.size
-                t.set_position((q[0], q[1]))
-                t.set_3d_properties(q[2], None)
+            if t is not None:  # the number sits on its joint, in every frame
+                t.set_position((s[j, 0], s[j, 1]))
+                t.set_3d_properties(s[j, 2], None)
         hinge = [j for j in range(n) if j + 1 not in self.ball and j not in self.motors]
         self.pins.set_data_3d(s[hinge, 0], s[hinge, 1], s[hinge, 2])
         m = self.motors
@@ -185,6 +193,48 @@ class _Scene:
             c = np.array([self.given[k][idx[0]] for idx in self.common])
             self.centres.set_data_3d(c[:, 0], c[:, 1], c[:, 2])
         return [*self.links, *self.axes, self.pins, self.motor_pins, self.centres]
+
+
+def axis_segment(
+    site: FArray, direction: FArray, given: FArray | None, half: float, size: float
+) -> tuple[FArray, FArray]:
+    """End points of a joint axis drawn through its site.
+
+    ``half`` either way along the axis; a joint moved off a common point (an S block, a triad) is
+    drawn from just beyond the common point ``given`` to ``half`` past its site, so that the
+    drawn axes still meet there.
+
+    Examples
+    --------
+    >>> z = np.array([0.0, 0.0, 1.0])
+    >>> a, b = axis_segment(np.zeros(3), z, None, 0.5, 1.0)
+    >>> a.tolist(), b.tolist()
+    ([0.0, 0.0, -0.5], [0.0, 0.0, 0.5])
+    >>> a, b = axis_segment(z, z, np.zeros(3), 0.5, 1.0)
+    >>> a.tolist(), b.tolist()
+    ([0.0, 0.0, -0.15], [0.0, 0.0, 1.5])
+    """
+    a, b = site - half * direction, site + half * direction
+    if given is not None:
+        v = site - given
+        norm = float(np.linalg.norm(v))
+        if norm > 1e-9 * size:
+            a, b = given - 0.15 * v, site + half * v / norm
+    return a, b
+
+
+def _label_style(motor: bool) -> dict[str, Any]:
+    """A joint number drawn on its joint: a small disc (red for a motor), the number inside."""
+    face, text = (MOTOR_COLOUR, "white") if motor else ("white", "#1a202c")
+    return {
+        "fontsize": 8,
+        "fontweight": "bold",
+        "color": text,
+        "ha": "center",
+        "va": "center",
+        "zorder": 10,
+        "bbox": {"boxstyle": "circle,pad=0.25", "fc": face, "ec": "#1a202c", "lw": 0.8},
+    }
 
 
 def _figure(
@@ -216,7 +266,7 @@ def _figure(
     return fig, ax
 
 
-def _common_points(points: FArray, size: float, ball: set[int]) -> list[list[int]]:
+def common_points(points: FArray, size: float, ball: set[int]) -> list[list[int]]:
     """Groups (0-based) of two or more hinges whose given points coincide (an S block, a triad)."""
     out: list[list[int]] = []
     seen: set[int] = set()
@@ -234,7 +284,7 @@ def _common_points(points: FArray, size: float, ball: set[int]) -> list[list[int
     return out
 
 
-def _leg_links(n: int, ee: int | None, ground: int | None) -> dict[int, int]:
+def link_legs(n: int, ee: int | None, ground: int | None) -> dict[int, int]:
     """Links strictly between the ground and the ee link: 0 forward (leg 1), 1 backward (leg 2)."""
     if ee is None or ground is None or ee == ground:
         return {}
@@ -269,7 +319,43 @@ def _legend(
     ax.legend(handles=h, loc="upper left", fontsize=8, frameon=False)
 
 
-def _save(fig: Figure, scene: _Scene, nframes: int, path: Path, fps: int, title: str) -> Path:
+def _icon(m: re.Match[str]) -> str:
+    name = "play-backward" if m.group(1) == "play" and m.group(2) else m.group(1)
+    path = _ICON_PATHS.get(name, _ICON_PATHS["play"])
+    return (
+        '<svg class="anim-icon" viewBox="0 0 16 16" width="16" height="16" aria-hidden="true" '
+        f'focusable="false"><path fill="currentColor" d="{path}"/></svg>'
+    )
+
+
+def html_document(body: str, title: str, autoplay: bool = False) -> str:
+    """A self-contained page around matplotlib's ``to_jshtml`` player.
+
+    The Font Awesome link (a CDN) goes, every button icon becomes an inline SVG (it renders with
+    any font), the random element id becomes a fixed one (the same frames give the same bytes),
+    and ``autoplay`` starts the player when the page opens.
+
+    Examples
+    --------
+    >>> doc = html_document('<img id="_anim_img0a1b"><i class="fa fa-play"></i>', "t", autoplay=True)
+    >>> "<svg" in doc and "fa-play" not in doc and "anim0a1b" not in doc and "play_animation" in doc
+    True
+    """
+    body = _CDN_LINK.sub("", body)
+    found = _ANIM_ID.search(body)
+    if found is not None:
+        body = body.replace(found.group(1), "overcon")
+    body = _ICON.sub(_icon, body)
+    start = "<script>setTimeout(function(){animovercon.play_animation();},0);</script>\n" if autoplay else ""
+    return (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f"<title>{html.escape(title)}</title>{_ICON_CSS}</head>\n<body>\n{body}\n{start}</body></html>\n"
+    )
+
+
+def _save(
+    fig: Figure, scene: _Scene, nframes: int, path: Path, fps: int, title: str, autoplay: bool = False
+) -> Path:
     suffix = path.suffix.lower()
     if suffix not in SUFFIXES:
         plt.close(fig)
@@ -287,12 +373,7 @@ def _save(fig: Figure, scene: _Scene, nframes: int, path: Path, fps: int, title:
             fig.set_dpi(72)
             with matplotlib.rc_context({"animation.embed_limit": 200.0}):
                 body = anim.to_jshtml(fps=fps, embed_frames=True, default_mode="loop")
-            body = _CDN_LINK.sub(_ICON_CSS, body)
-            doc = (
-                '<!DOCTYPE html>\n<html><head><meta charset="utf-8">'
-                f"<title>{html.escape(title)}</title></head>\n<body>\n{body}\n</body></html>\n"
-            )
-            path.write_text(doc, encoding="utf-8")
+            path.write_text(html_document(body, title, autoplay), encoding="utf-8")
     finally:
         plt.close(fig)
     return path
@@ -320,7 +401,7 @@ def _loop_scene(
     fig, ax = _figure(sites, list(dirs), size, title, elev, azim)
     given = [np.asarray(f[0], dtype=float) for f in frames]
     scene = _Scene(ax, sites, list(dirs), size, ee_link, ground_link, set(), labels, given, motors)
-    legs = bool(_leg_links(n, ee_link, ground_link))
+    legs = bool(link_legs(n, ee_link, ground_link))
     _legend(
         ax,
         ee_link is not None,
@@ -345,6 +426,7 @@ def animate_loop(
     elev: float = 22.0,
     azim: float = -60.0,
     labels: bool = True,
+    autoplay: bool = False,
 ) -> Path:
     """Animate a loop of revolute joints along a motion.
 
@@ -367,7 +449,9 @@ def animate_loop(
     elev, azim : float
         Fixed 3D view.
     labels : bool
-        Write the joint numbers next to the axes.
+        Write each joint's number on the joint.
+    autoplay : bool
+        ``.html`` only: start playing when the page opens.
 
     Returns
     -------
@@ -375,7 +459,7 @@ def animate_loop(
         The written file.
     """
     fig, scene = _loop_scene(frames, ee_link, ground_link, title, elev, azim, labels, motors)
-    return _save(fig, scene, len(frames), Path(path), fps, title)
+    return _save(fig, scene, len(frames), Path(path), fps, title, autoplay)
 
 
 def _save_still(fig: Figure, path: str | Path) -> None:
@@ -412,7 +496,7 @@ def draw_frame(
     return path
 
 
-def _rrrs_frames(frames: Sequence[tuple[ArrayLike, ArrayLike, ArrayLike]]) -> list[Frame]:
+def rrrs_loop_frames(frames: Sequence[tuple[ArrayLike, ArrayLike, ArrayLike]]) -> list[Frame]:
     out: list[Frame] = []
     for hp, hd, c in frames:
         hp, hd = np.asarray(hp, dtype=float), np.asarray(hd, dtype=float)
@@ -447,19 +531,21 @@ def animate_rrrs(
     azim: float = -60.0,
     still: str | Path | None = None,
     still_index: int = 0,
+    autoplay: bool = False,
 ) -> Path:
     """Animate an RRRS linkage: frames of (hinge_points (3, 3), hinge_dirs (3, 3), ball_centre).
 
     The loop is hinge 1, 2, 3, ball; the ground link (ball to hinge 1) is dark grey, the ball a
-    purple dot.  ``still`` also writes frame ``still_index`` as a picture.
+    purple dot.  ``still`` also writes frame ``still_index`` as a picture; ``autoplay`` starts an
+    ``.html`` animation when the page opens.
     """
-    lf = _rrrs_frames(frames)
+    lf = rrrs_loop_frames(frames)
     if still is not None:
         fig, scene = _rrrs_scene(lf, title, elev, azim)
         scene.update(still_index)
         _save_still(fig, still)
     fig, scene = _rrrs_scene(lf, title, elev, azim)
-    return _save(fig, scene, len(lf), Path(path), fps, title)
+    return _save(fig, scene, len(lf), Path(path), fps, title, autoplay)
 
 
 def animate_subject(
@@ -470,12 +556,14 @@ def animate_subject(
     ground: int | None = None,
     fps: int = 15,
     still: str | Path | None = None,
+    autoplay: bool = False,
 ) -> int:
     """Animate a resolved subject (:func:`overcon_cli.design.subjects.resolve`) along its motion.
 
     A loop moves from its certified witness along the certified motion, seen from ``ground``
     (already checked; None for the default); an RRRS linkage turns through its range of alpha13.
-    ``still`` also writes the first frame (the configuration the MJCF export uses).
+    ``still`` also writes the first frame (the configuration the MJCF export uses); ``autoplay``
+    starts an ``.html`` animation when it is opened.
 
     Returns
     -------
@@ -489,8 +577,10 @@ def animate_subject(
         head = f"{subject.id}: certified motion" + (f", ground link {ground}" if ground is not None else "")
         if still is not None:
             draw_frame(fr, subject.ee_link, still, 0, head, ground_link=ground)
-        animate_loop(fr, subject.ee_link, path, head, ground_link=ground, fps=fps)
+        animate_loop(fr, subject.ee_link, path, head, ground_link=ground, fps=fps, autoplay=autoplay)
         return len(fr)
     rf = subject.frames(frames)
-    animate_rrrs(rf, path, f"RRRS {subject.id}: {subject.closure.verdict}", fps=fps, still=still)
+    animate_rrrs(
+        rf, path, f"RRRS {subject.id}: {subject.closure.verdict}", fps=fps, still=still, autoplay=autoplay
+    )
     return len(rf)

@@ -1,0 +1,286 @@
+"""What the atlas shows, gathered from the design layer (no HTML here).
+
+The certified bondings come from one :class:`~overcon_cli.design.certified.Catalogue` (the object
+``overcon enumerate`` lists and counts, read from the same on-disk cache), so every count the
+site prints is the enumeration's own. Table 9 examples and the six RRRS families of Table 2 come
+from the catalog: an example through :func:`~overcon_cli.design.subjects.resolve` (as ``overcon
+verify ex-9.N`` builds it), a family as its genuine member (the ``synth-rrrs`` defaults).
+
+>>> from overcon_cli.data.catalog import load_catalog
+>>> site = gather(load_catalog(), use_cache=False, mobilities=[2], classes=["angular"])
+>>> rows = index_rows(site)
+>>> sum(r.kind == "bonding" for r in rows) == site.catalogue.counts()[2]["total"]
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from overcon_cli.design.certified import Catalogue, build_catalogue
+from overcon_cli.design.enumeration import enumerate_bondings
+from overcon_cli.design.rrrs_check import member_of, synthesize
+from overcon_cli.design.subjects import RRRS_SAMPLES, LoopSubject, RRRSSubject, resolve
+from overcon_cli.kinematics.rrrs import solve
+from overcon_cli.kinematics.rrrs.walk import walk
+
+if TYPE_CHECKING:
+    from overcon_cli.data.catalog import Catalog
+    from overcon_cli.design.enumeration import Bonding
+
+__all__ = [
+    "Row",
+    "SiteData",
+    "bonding_subject",
+    "family_subject",
+    "gather",
+    "index_rows",
+    "page_path",
+    "recommended_motors",
+]
+
+KINDS = ("bonding", "example", "family")
+_DIRS = {"bonding": "bondings", "example": "examples", "family": "families"}
+
+
+def page_path(kind: str, ident: str) -> str:
+    """The page of an entry, relative to the site root (``bondings/<id>.html``).
+
+    >>> page_path("family", "new-symmetric")
+    'families/new-symmetric.html'
+    """
+    return f"{_DIRS[kind]}/{ident}.html"
+
+
+def files_dir(kind: str, ident: str) -> str:
+    """The directory of an entry's drawing and downloads, relative to the site root.
+
+    >>> files_dir("bonding", "sg4-M2-P3P4-e1")
+    'bondings/sg4-M2-P3P4-e1'
+    """
+    return f"{_DIRS[kind]}/{ident}"
+
+
+@dataclass(frozen=True)
+class SiteData:
+    """Everything the pages are made from.
+
+    Parameters
+    ----------
+    catalog : Catalog
+        The catalog in use.
+    catalogue : Catalogue
+        Every candidate bonding with its certification (the listed ones are the certified).
+    seed : int
+        Seed of the witness geometries.
+    """
+
+    catalog: Catalog
+    catalogue: Catalogue
+    seed: int
+
+    @property
+    def bondings(self) -> list[Bonding]:
+        """The certified bondings, in enumeration order."""
+        return self.catalogue.listed()
+
+    @property
+    def example_ids(self) -> list[str]:
+        """The Table 9 examples, in catalog order."""
+        return [e.id for e in self.catalog.example_manipulators]
+
+    @property
+    def family_ids(self) -> list[str]:
+        """The RRRS families of Table 2, in catalog order."""
+        return [f.id for f in self.catalog.rrrs_families]
+
+
+def gather(
+    catalog: Catalog,
+    seed: int = 0,
+    use_cache: bool = True,
+    mobilities: Sequence[int] | None = None,
+    classes: Sequence[str] | None = None,
+) -> SiteData:
+    """The certified catalogue of every class and mobility (as ``overcon enumerate --conditions all``).
+
+    Parameters
+    ----------
+    catalog : Catalog
+        The catalog.
+    seed : int
+        Seed of the witness geometries.
+    use_cache : bool
+        Read and write the certificate cache.
+    mobilities, classes : optional
+        Narrow the enumeration (tests and docs only; the atlas lists everything).
+
+    Returns
+    -------
+    SiteData
+        The data of the site.
+    """
+    res = enumerate_bondings(catalog, mobilities, classes)
+    cat = build_catalogue(res, seed=seed, digest=catalog.digest, use_cache=use_cache)
+    return SiteData(catalog, cat, seed)
+
+
+def bonding_subject(site: SiteData, bonding: Bonding) -> LoopSubject:
+    """The bonding as ``overcon export``/``draw`` resolve it, with the catalogue's certification."""
+    u, a = site.catalog.style("unicode"), site.catalog.style("ascii")
+    loop = bonding.loop
+    return LoopSubject(
+        bonding.id,
+        "bonding",
+        bonding.group.cls,
+        loop,
+        bonding.mobility,
+        site.catalogue.certifications[bonding.id],
+        loop.notation(u),
+        loop.notation(a),
+        loop.conditions(u, "dh"),
+        loop.conditions(a, "paper"),
+        bonding.relation.id if bonding.relation is not None else None,
+        site.seed,
+    )
+
+
+def example_subject(site: SiteData, ident: str) -> LoopSubject:
+    """A Table 9 example as ``overcon export ex-9.N`` resolves it."""
+    subject = resolve(site.catalog, ident, site.seed)
+    assert isinstance(subject, LoopSubject)
+    return subject
+
+
+def family_subject(site: SiteData, ident: str) -> RRRSSubject:
+    """The genuine member of an RRRS family (``synth-rrrs ID`` with its defaults), walked along its motion."""
+    p = synthesize(site.catalog, ident)
+    c = solve(p, samples=RRRS_SAMPLES)
+    path, start, periodic = walk(c)
+    fams = member_of(site.catalog, p) if c.mobile else ()
+    return RRRSSubject(ident, f"{ident}.yaml", p, c, path, start, periodic, tuple(fams))
+
+
+def recommended_motors(subject: LoopSubject, ground: int) -> tuple[int, ...] | None:
+    """The recommended motors of a ground choice, or None where the tool does not state them yet.
+
+    The one place the atlas asks for actuation (issue 21: M motors per ground choice); every page
+    and the index show what this returns.
+    """
+    return None
+
+
+def motors_text(motors: tuple[int, ...] | None) -> str:
+    """``6, 7, 9, 2``, or an en dash when none are stated.
+
+    >>> motors_text((6, 7)), motors_text(None)
+    ('6, 7', '–')
+    """
+    return ", ".join(map(str, motors)) if motors else "–"
+
+
+@dataclass(frozen=True)
+class Row:
+    """One row of the index: an entry with the values the filters and the search read."""
+
+    kind: str
+    id: str
+    href: str
+    cls: str
+    groups: tuple[str, ...]
+    mobility: int | None
+    column: str
+    notation: str
+    ee_dof: str
+    ee_full: bool
+    relation: str
+    motors: str
+    verdict: str
+    thumb: str
+
+    @property
+    def search(self) -> str:
+        """The lower-case text the search box matches."""
+        parts = [self.id, self.kind, self.cls, *self.groups, self.column, self.notation, self.relation]
+        return " ".join(p for p in parts if p).lower()
+
+
+def _bonding_row(site: SiteData, b: Bonding) -> Row:
+    c = site.catalogue.certifications[b.id]
+    s = bonding_subject(site, b)
+    g = s.default_ground()
+    return Row(
+        "bonding",
+        b.id,
+        page_path("bonding", b.id),
+        b.group.cls,
+        tuple(gr.id for gr in b.groups),
+        b.mobility,
+        f"{b.table}{b.group.column}",
+        s.notation,
+        str(c.ee_dof) if c.ee_dof is not None else "",
+        c.ee_dof == b.mobility,
+        b.relation.id if b.relation is not None else "",
+        motors_text(recommended_motors(s, g) if g is not None else None),
+        "certified",
+        files_dir("bonding", b.id) + "/drawing.svg",
+    )
+
+
+def _example_row(site: SiteData, ident: str) -> Row:
+    ex = site.catalog.example(ident)
+    table = site.catalog.rule.tables[ex.cls]
+    column = site.catalog.group(ex.group).column
+    c = example_subject(site, ident).certification
+    verdict = (
+        f"mobility {c.certificate.get('finite_mobility')} measured (expected {ex.mobility})"
+        if c.certificate
+        else c.reason
+    )
+    return Row(
+        "example",
+        ident,
+        page_path("example", ident),
+        ex.cls,
+        (ex.group,),
+        ex.mobility,
+        f"{table}{column}",
+        ex.notation,
+        "",
+        False,
+        c.relation or "",
+        "–",
+        verdict,
+        files_dir("example", ident) + "/drawing.svg",
+    )
+
+
+def _family_row(site: SiteData, ident: str) -> Row:
+    fam = site.catalog.family(ident)
+    s = family_subject(site, ident)
+    return Row(
+        "family",
+        ident,
+        page_path("family", ident),
+        "rrrs",
+        (),
+        1 if s.closure.mobile else 0,
+        "",
+        fam.notation,
+        "",
+        False,
+        fam.name,
+        "–",
+        s.closure.verdict,
+        files_dir("family", ident) + "/closure.svg",
+    )
+
+
+def index_rows(site: SiteData) -> list[Row]:
+    """Every certified bonding, then the Table 9 examples, then the RRRS families."""
+    rows = [_bonding_row(site, b) for b in site.bondings]
+    rows += [_example_row(site, e) for e in site.example_ids]
+    rows += [_family_row(site, f) for f in site.family_ids]
+    return rows
