@@ -43,12 +43,13 @@ def atlas_cmd(out: str, seed: int, jobs: int | None, no_cache: bool) -> None:
     is copied once into OUT/assets. The same catalog and seed give the same bytes. Needs jinja2,
     plotly and matplotlib (the 'atlas' extra).
     """
-    from overcon_cli.output.atlas.build import build_site, check_dependencies
+    from overcon_cli.output.atlas.build import build_site, check_dependencies, check_target
     from overcon_cli.output.atlas.content import gather
     from overcon_cli.output.formats import dumps_json
     from overcon_cli.output.render import progress
 
     check_dependencies()
+    check_target(out)
     st = state()
     cat = st.catalog()
     site = gather(cat, seed, use_cache=not no_cache)

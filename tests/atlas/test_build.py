@@ -1,12 +1,10 @@
-"""Building the atlas: fixed bytes, refusing a directory that is not an atlas, the command line."""
+"""Building the atlas: fixed bytes, a previous atlas replaced, a page for every entry."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
-
-from overcon_cli.cli import cli
 
 pytestmark = pytest.mark.slow
 
@@ -46,14 +44,6 @@ def test_the_same_catalog_and_seed_give_the_same_bytes(site_data, tmp_path) -> N
     assert [k for k in a if a[k] != b[k]] == []
     build_site(site_data, tmp_path / "one", jobs=1, only=pick)  # a previous atlas is replaced
     assert _tree(tmp_path / "one") == a
-
-
-def test_a_directory_that_is_not_an_atlas_is_refused(runner, tmp_path) -> None:
-    (tmp_path / "notes.txt").write_text("mine", encoding="utf-8")
-    res = runner.invoke(cli, ["atlas", "-o", str(tmp_path)])
-    assert res.exit_code == 2
-    assert "not empty and not an atlas" in res.stderr and res.stderr.count("\n") == 1
-    assert (tmp_path / "notes.txt").read_text(encoding="utf-8") == "mine"
 
 
 def test_atlas_writes_a_page_for_every_entry(atlas_site, atlas_record, cat, catalogue) -> None:

@@ -80,13 +80,13 @@ def test_the_index_counts_equal_enumerates(atlas_site, runner) -> None:
     for m, row in listing["counts"].items():
         assert index.counts[m] == str(row["total"])
         assert sum(r["data-m"] == m for r in bondings) == row["total"]
-    ids = {r["data-search"].split()[0] for r in bondings}
+    ids = {r["data-id"] for r in bondings}
     assert ids == {b["id"] for b in listing["bondings"]}
 
 
 def test_the_index_lists_the_examples_and_the_six_families(atlas_site, cat) -> None:
     rows = _index(atlas_site).rows
-    assert [r["data-search"].split()[0] for r in rows if r["data-kind"] == "example"] == [
+    assert [r["data-id"] for r in rows if r["data-kind"] == "example"] == [
         e.id for e in cat.example_manipulators
     ]
     assert sum(r["data-kind"] == "family" for r in rows) == len(cat.rrrs_families) == 6
@@ -147,7 +147,7 @@ def test_the_downloads_open(atlas_site) -> None:
     from overcon_cli.data.params import load_params
     from overcon_cli.kinematics.rrrs import solve
 
-    for d in sorted((atlas_site / "bondings").iterdir())[::29]:
+    for d in sorted(p for p in (atlas_site / "bondings").iterdir() if p.is_dir())[::29]:
         model = mujoco.MjModel.from_xml_path(str(d / "model.xml"))
         assert model.njnt >= 1
         g = nx.read_graphml(d / "graph.graphml")

@@ -29,6 +29,7 @@ __all__ = [
     "BuildResult",
     "build_site",
     "check_dependencies",
+    "check_target",
     "default_jobs",
     "plotly_js",
 ]
@@ -92,12 +93,25 @@ def default_jobs() -> int:
     return max(1, min(8, cpus))
 
 
+def check_target(out: str | os.PathLike[str]) -> Path:
+    """``out`` as a directory the atlas may write: new, empty, or a previous atlas.
+
+    Raises
+    ------
+    OutputError
+        For a file, or a non-empty directory that is not an atlas (nothing is deleted).
+    """
+    path = Path(out)
+    if path.exists() and not path.is_dir():
+        raise OutputError(f"{path}: exists and is not a directory")
+    if path.is_dir() and any(path.iterdir()) and not (path / MARKER).is_file():
+        raise OutputError(f"{path}: not empty and not an atlas; choose a new or empty directory")
+    return path
+
+
 def _prepare(out: Path) -> None:
-    if out.exists() and not out.is_dir():
-        raise OutputError(f"{out}: exists and is not a directory")
-    if out.is_dir() and any(out.iterdir()):
-        if not (out / MARKER).is_file():
-            raise OutputError(f"{out}: not empty and not an atlas; choose a new or empty directory")
+    check_target(out)
+    if (out / MARKER).is_file():
         for name in (*SECTIONS.values(), "assets", "index.html", MARKER):
             target = out / name
             if target.is_dir():
@@ -164,7 +178,7 @@ def _count_table(site: SiteData) -> dict[str, Any]:
     return {"count_columns": columns, "count_rows": rows, "count_all": everything}
 
 
-def _index(site: SiteData, rows: Sequence[Row], out: Written, out_name: str) -> None:
+def _index(site: SiteData, rows: Sequence[Row], out: Written) -> None:
     from overcon_cli.output.atlas.pages import render
 
     sections: list[dict[str, Any]] = [
@@ -199,7 +213,6 @@ def _index(site: SiteData, rows: Sequence[Row], out: Written, out_name: str) -> 
         mobilities=mobilities,
         groups=sorted({g for r in rows for g in r.groups}, key=lambda g: (len(g), g)),
         columns=sorted({r.column for r in rows if r.column}),
-        out_name=out_name,
         **_count_table(site),
     )
     out.text("index.html", text)
@@ -272,7 +285,7 @@ def build_site(
                     out.sizes.update(sizes)
                     if progress is not None:
                         progress()
-        _index(site, rows, out, root.name or str(root))
+        _index(site, rows, out)
         _assets(out)
         out.text(MARKER, "overcon atlas: this directory is rebuilt by 'overcon atlas'\n")
     except OSError as exc:

@@ -71,7 +71,11 @@
   function ready() {
     setupIndex();
     var v = setupViewer();
-    var done = function () { document.documentElement.dataset.ready = "1"; };
+    var done = function () {
+      var root = document.documentElement;
+      root.dataset.readyMs = String(Math.round(performance.now()));  // read by benchmarks/bench_atlas.py
+      root.dataset.ready = "1";
+    };
     if (v && v.then) { v.then(done, done); } else { done(); }
   }
   if (document.readyState === "loading") { document.addEventListener("DOMContentLoaded", ready); } else { ready(); }

@@ -1,0 +1,121 @@
+"""Benchmark: the atlas (``overcon atlas``) built from a warm certificate cache, its sizes, and how
+fast its index becomes interactive in headless Chromium.
+
+Budgets (issue 22): the whole site in < 120 s on 2 cores from a warm cache, < 40 MB in all, each
+bonding page < 1 MB plus the shared assets, the index interactive in < 1 s in headless Chromium.
+Printed, with the ratio of the build on ``--jobs`` workers to one worker measured on a sample of
+pages in the same run.
+
+Run: ``python benchmarks/bench_atlas.py [--jobs 2] [--out DIR]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+from overcon_cli.data.catalog import load_catalog
+from overcon_cli.output.atlas import build_site, gather
+
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+
+
+def _sizes(root: Path) -> tuple[int, str, int]:
+    total = sum(p.stat().st_size for p in root.rglob("*") if p.is_file())
+    worst, worst_size = "", 0
+    for page in (root / "bondings").glob("*.html"):
+        own = page.stat().st_size + sum(p.stat().st_size for p in page.with_suffix("").iterdir())
+        if own > worst_size:
+            worst, worst_size = page.stem, own
+    return total, worst, worst_size
+
+
+def _interactive(index: Path, runs: int = 5) -> list[float] | None:
+    """Milliseconds from navigation to the index's filters wired (``data-ready-ms``), per run."""
+    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        return None
+    if exe is None:
+        return None
+    out = []
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS)
+        for _ in range(runs):
+            page = browser.new_page(viewport={"width": 1280, "height": 900})
+            page.goto(index.resolve().as_uri())
+            page.wait_for_function("document.documentElement.dataset.ready === '1'")
+            out.append(float(page.get_attribute("html", "data-ready-ms") or "nan"))
+            page.close()
+        browser.close()
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", default=None, help="keep the site here (default: a temporary directory)")
+    args = ap.parse_args()
+    cat = load_catalog()
+    with tempfile.TemporaryDirectory() as tmp:
+        os.environ.setdefault("OVERCON_CACHE_DIR", str(Path(tmp) / "cache"))
+        t = time.perf_counter()
+        site = gather(cat)  # fills the certificate cache
+        cold = time.perf_counter() - t
+        t = time.perf_counter()
+        site = gather(cat)
+        warm = time.perf_counter() - t
+        out = Path(args.out) if args.out else Path(tmp) / "site"
+        t = time.perf_counter()
+        res = build_site(site, out, jobs=args.jobs)
+        whole = time.perf_counter() - t
+        sample = {b.id for b in site.bondings[:: max(1, len(site.bondings) // 12)]}
+        times = {}
+        for jobs in (1, args.jobs):
+            t = time.perf_counter()
+            build_site(site, Path(tmp) / f"sample{jobs}", jobs=jobs, only=lambda r: r.id in sample)
+            times[jobs] = time.perf_counter() - t
+        total, worst, worst_size = _sizes(out)
+        plotly = (out / "assets" / "plotly.min.js").stat().st_size
+        ready = _interactive(out / "index.html")
+    pages = sum(res.pages.values())
+    print(
+        f"catalogue: certified {len(site.bondings)} bondings in {cold:.1f} s cold, read back in {warm:.2f} s"
+    )
+    print(
+        f"whole site, {args.jobs} worker(s), warm cache: {whole:.1f} s for {pages} pages "
+        f"({res.pages}), {len(res.files)} files (budget < 120 s on 2 cores)"
+    )
+    print(
+        f"  sample of {len(sample)} bonding pages: {times[1]:.1f} s on 1 worker, {times[args.jobs]:.1f} s on "
+        f"{args.jobs}: ratio {times[1] / times[args.jobs]:.2f}"
+    )
+    print(
+        f"size: {total / 1e6:.1f} MB in all (budget < 40 MB), plotly.js {plotly / 1e6:.1f} MB once in assets/"
+    )
+    print(f"  largest bonding page with its files: {worst} {worst_size / 1e3:.0f} kB (budget < 1000 kB)")
+    if ready is None:
+        print("index interactive: not measured (no Chromium or no Playwright)")
+    else:
+        print(
+            f"index interactive in headless Chromium: median {statistics.median(ready):.0f} ms, "
+            f"max {max(ready):.0f} ms over {len(ready)} loads (budget < 1000 ms)"
+        )
+
+
+if __name__ == "__main__":
+    main()
