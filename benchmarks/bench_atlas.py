@@ -13,8 +13,9 @@ from __future__ import annotations
 
 import argparse
 import os
-import shutil
+import resource
 import statistics
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -22,15 +23,14 @@ from pathlib import Path
 from overcon_cli.data.catalog import load_catalog
 from overcon_cli.output.atlas import build_site, gather
 
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from tests.atlas.chromium import launch
+
+
+def _cpu() -> float:
+    """User + system CPU seconds of this process and of its finished children (the workers)."""
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
 
 
 def _sizes(root: Path) -> tuple[int, str, int]:
@@ -45,16 +45,15 @@ def _sizes(root: Path) -> tuple[int, str, int]:
 
 def _interactive(index: Path, runs: int = 5) -> list[float] | None:
     """Milliseconds from navigation to the index's filters wired (``data-ready-ms``), per run."""
-    exe = shutil.which("chromium") or shutil.which("chromium-browser")
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:
         return None
-    if exe is None:
-        return None
     out = []
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS)
+        browser = launch(p)
+        if browser is None:
+            return None
         for _ in range(runs):
             page = browser.new_page(viewport={"width": 1280, "height": 900})
             page.goto(index.resolve().as_uri())
@@ -80,9 +79,12 @@ def main() -> None:
         site = gather(cat)
         warm = time.perf_counter() - t
         out = Path(args.out) if args.out else Path(tmp) / "site"
+        load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+        cpu0 = _cpu()
         t = time.perf_counter()
         res = build_site(site, out, jobs=args.jobs)
         whole = time.perf_counter() - t
+        cpu = _cpu() - cpu0
         sample = {b.id for b in site.bondings[:: max(1, len(site.bondings) // 12)]}
         times = {}
         for jobs in (1, args.jobs):
@@ -99,6 +101,10 @@ def main() -> None:
     print(
         f"whole site, {args.jobs} worker(s), warm cache: {whole:.1f} s for {pages} pages "
         f"({res.pages}), {len(res.files)} files (budget < 120 s on 2 cores)"
+    )
+    print(
+        f"  CPU {cpu:.1f} s (this process and its workers; {cpu / pages:.2f} s per page), load average "
+        f"{load:.1f} at the start: {cpu / max(1, args.jobs):.1f} s of wall time on {args.jobs} idle cores"
     )
     print(
         f"  sample of {len(sample)} bonding pages: {times[1]:.1f} s on 1 worker, {times[args.jobs]:.1f} s on "

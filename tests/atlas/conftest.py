@@ -11,7 +11,6 @@ from __future__ import annotations
 import contextlib
 import json
 import os
-import shutil
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -19,26 +18,7 @@ from pathlib import Path
 
 import pytest
 
-CHROMIUM_NAMES = ("chromium", "chromium-browser", "google-chrome", "chrome")
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    "--disable-default-apps",
-]
-
-
-def chromium_path() -> str | None:
-    """Debian's Chromium (or another Chrome on PATH), else None."""
-    for name in CHROMIUM_NAMES:
-        found = shutil.which(name)
-        if found:
-            return found
-    return "/usr/bin/chromium" if Path("/usr/bin/chromium").is_file() else None
+from tests.atlas.chromium import chromium_path, launch
 
 
 @contextlib.contextmanager
@@ -101,12 +81,11 @@ class Watched:
 @pytest.fixture(scope="session")
 def browser():
     """Headless Chromium (Debian's), or a skip where none can be found."""
-    exe = chromium_path()
-    if exe is None:
+    if chromium_path() is None:
         pytest.skip("no Chromium found (apt-get install -y chromium)")
     sync_api = pytest.importorskip("playwright.sync_api")
     with sync_api.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS)
+        b = launch(p)
         yield b
         b.close()
 

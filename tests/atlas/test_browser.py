@@ -168,15 +168,21 @@ def _not_blank(path: Path) -> None:
 
 def test_screenshots_of_the_index_and_a_bonding_page(atlas_site, watched, tmp_path) -> None:
     """The README's pictures; written to docs/pictures/ with OVERCON_ATLAS_PICTURES=1."""
-    shots = {
-        "atlas_index.png": _url(atlas_site / "index.html"),
-        "atlas_bonding.png": _url(atlas_site / "bondings" / f"{FEATURED}.html"),
+    shots = {  # name: page, height of the picture, the M filter
+        "atlas_index.png": (_url(atlas_site / "index.html"), 1100, "3"),
+        "atlas_bonding.png": (_url(atlas_site / "bondings" / f"{FEATURED}.html"), 1420, None),
     }
     keep = os.environ.get("OVERCON_ATLAS_PICTURES") == "1"
-    for name, url in shots.items():
+    for name, (url, height, m) in shots.items():
+        watched.page.set_viewport_size({"width": 1280, "height": height})
         watched.goto(url)
         watched.page.wait_for_load_state("load")
-        watched.page.wait_for_timeout(300)
+        if m is not None:
+            watched.page.select_option("select[name=m]", m)
+        else:  # a few frames into the motion
+            for _ in range(12):
+                watched.page.click("#step-fwd")
+        watched.page.wait_for_timeout(500)
         out = (PICTURES if keep else tmp_path) / name
         watched.page.screenshot(path=str(out))
         _not_blank(out)

@@ -145,7 +145,7 @@ def _commands(s: LoopSubject) -> list[dict[str, str]]:
     seed = f" --seed {s.seed}" if s.seed else ""
     cmds = [
         (f"overcon verify {s.id}{seed}", "re-certifies the mobility with a fresh witness"),
-        (f"overcon show {s.id}", "the bonding, its witness and ground choices in the terminal"),
+        (f"overcon show {s.id}", f"the {KIND_LABEL[s.kind]}, its witness and ground choices in the terminal"),
     ]
     if s.certified and s.mobility > 0:
         cmds += [
@@ -248,11 +248,17 @@ def example_page(site: SiteData, ident: str, nav: Nav, out: Written) -> None:
     """A Table 9 example: as printed, and the project's certified construction."""
     ex = site.catalog.example(ident)
     s = example_subject(site, ident)
+    article = "An" if ex.cls[0] in "aeiou" else "A"
     lead = (
-        f"Table 9.{ex.number[2:] if ex.number.startswith('9.') else ex.number} of the paper: "
-        f"a {ex.cls} manipulator of mobility {ex.mobility} from {ex.group} and {ex.ee_chain} "
-        f"(decoding confidence: {ex.confidence}). The 3-D view and the certificate are the project's "
-        "certified construction of its blocks (as overcon verify builds it)."
+        f"{ex.source} of the paper. {article} {ex.cls} manipulator of mobility {ex.mobility} from {ex.group} "
+        f"and {ex.ee_chain} (decoding confidence: {ex.confidence}). "
+        + (
+            f"The 3-D view and the certificate are the project's certified construction of its blocks "
+            f"(overcon verify {ex.id} builds the same)."
+            if s.certified
+            else "No relation of the catalog builds its blocks: the certificate says what its printed "
+            "block conditions measure."
+        )
     )
     printed = [("printed notation", ex.notation), ("printed conditions", "; ".join(ex.conditions))]
     printed.append(("source", ex.source))
