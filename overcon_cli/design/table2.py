@@ -10,7 +10,7 @@ dimensions; this module builds placements that meet it, to rounding, and solves 
 3. dimensions within 1e-9 of zero, and twists within 1e-9 rad of a multiple of 90 degrees, are
    set exactly (a printed ``a35 = 0`` or ``C24 = 0``), and Newton polishes the others;
 4. a placement counts only when every printed equation holds to rounding
-   (:func:`~overcon_cli.design.rrrs_check.holds`, the test that decides membership); its closure
+   (:func:`~overcon_cli.design.rrrs_families.holds`, the test that decides membership); its closure
    verdict (:func:`~overcon_cli.kinematics.rrrs.solve`) is what the printed row measures.
 
 Overconstrained mobility is a property of exact dimensions, hence step 4: a placement 1e-16 off
@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from overcon_cli.design.rrrs_check import holds, synthesize
+from overcon_cli.design.rrrs_families import holds, synthesize
 from overcon_cli.kinematics import rrrs
 
 if TYPE_CHECKING:
@@ -98,7 +98,8 @@ class PrintedRow:
 
 
 def _params(x: np.ndarray, name: str = "") -> rrrs.RRRSParams:
-    return rrrs.RRRSParams(**{k: float(v) for k, v in zip(KEYS, x, strict=True)}, name=name)
+    a13, a24, a35, a46, a57, a68, al24, al46, xc, yc, zc = (float(v) for v in x)
+    return rrrs.RRRSParams(a13, a24, a35, a46, a57, a68, al24, al46, xc, yc, zc, name)
 
 
 def _residuals(conds: Sequence[FamilyCondition], x: np.ndarray) -> np.ndarray:

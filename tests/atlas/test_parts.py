@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from overcon_cli.cli import cli
-from overcon_cli.design.rrrs_check import holds
+from overcon_cli.design.rrrs_families import holds
 from overcon_cli.design.table2 import measure_printed_row, printed_placement
 from overcon_cli.kinematics.se3 import leg_links
 from overcon_cli.output.animate import animate_loop, html_document
@@ -70,9 +70,9 @@ def test_the_figure_json_has_fixed_bytes_and_nothing_to_break_a_script(subject) 
 
 
 def test_an_rrrs_figure_marks_the_ball_and_the_input_hinge(cat) -> None:
-    from overcon_cli.output.atlas.content import SiteData, family_subject
+    from overcon_cli.output.atlas.content import family_subject
 
-    s = family_subject(SiteData(cat, None, 0), "new-asymmetric")  # type: ignore[arg-type]
+    s = family_subject(cat, "new-asymmetric")
     fig = rrrs_figure(s.frames(20), "t")
     names = [t["name"] for t in fig["data"]]
     assert {"spherical joint", "motors", "ground"} <= set(names)
@@ -118,7 +118,7 @@ def test_a_printed_table2_row_measures_as_docs_rrrs_says(cat, family, verdict) -
 
 
 def test_a_printed_placement_meets_every_printed_equation(cat) -> None:
-    from overcon_cli.design.rrrs_check import synthesize
+    from overcon_cli.design.rrrs_families import synthesize
 
     fam = cat.family("new-asymmetric")
     found = [

@@ -187,8 +187,8 @@ def _index(site: SiteData, rows: Sequence[Row], out: Written) -> None:
             "id": "examples",
             "kind": "example",
             "title": "Table 9 examples",
-            "note": "The paper's four example manipulators; the verdict is what the project's "
-            "certified construction of their blocks measures (overcon verify ex-9.N).",
+            "note": "The paper's four example manipulators: what their printed conditions measure, "
+            "built literally (overcon show ex-9.N), and whether the project has a certified construction.",
         },
         {
             "id": "families",

@@ -15,22 +15,27 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from overcon_cli.design.certified import Catalogue, build_catalogue
 from overcon_cli.design.enumeration import enumerate_bondings
-from overcon_cli.design.rrrs_check import member_of, synthesize
+from overcon_cli.design.rrrs_families import member_of, synthesize
 from overcon_cli.design.subjects import RRRS_SAMPLES, LoopSubject, RRRSSubject, resolve
+from overcon_cli.design.table2 import PrintedRow, measure_printed_row
+from overcon_cli.design.verification import select_jobs
 from overcon_cli.kinematics.rrrs import solve
 from overcon_cli.kinematics.rrrs.walk import walk
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog
     from overcon_cli.design.enumeration import Bonding
+    from overcon_cli.design.table9 import ReadingResult
 
 __all__ = [
+    "Example",
+    "Family",
     "Row",
     "SiteData",
     "bonding_subject",
@@ -64,8 +69,33 @@ def files_dir(kind: str, ident: str) -> str:
 
 
 @dataclass(frozen=True)
+class Example:
+    """A Table 9 example: the project's construction (as ``verify`` certifies it) and the readings
+    of its printed conditions, each built literally and measured (as ``show`` prints them)."""
+
+    subject: LoopSubject
+    readings: tuple[ReadingResult, ...]
+
+    @property
+    def verdict(self) -> str:
+        """What the print measures, and whether the project has a certified construction."""
+        printed = f"as printed: {self.readings[0].measures}" if self.readings else "no reading"
+        c = self.subject.certification
+        built = f"certified, mobility {self.subject.mobility}" if c.certified else "none"
+        return f"{printed}; the project's construction: {built}"
+
+
+@dataclass(frozen=True)
+class Family:
+    """An RRRS family of Table 2: its genuine member and what its printed row measures."""
+
+    subject: RRRSSubject
+    printed: PrintedRow
+
+
+@dataclass(frozen=True)
 class SiteData:
-    """Everything the pages are made from.
+    """Everything the pages are made from (computed once, then shared by the page workers).
 
     Parameters
     ----------
@@ -74,12 +104,18 @@ class SiteData:
     catalogue : Catalogue
         Every candidate bonding with its certification (the listed ones are the certified).
     seed : int
-        Seed of the witness geometries.
+        Seed of the witness geometries (and of the readings and printed rows).
+    examples : mapping of str to Example
+        The Table 9 examples, in catalog order.
+    families : mapping of str to Family
+        The RRRS families of Table 2, in catalog order.
     """
 
     catalog: Catalog
     catalogue: Catalogue
     seed: int
+    examples: Mapping[str, Example] = field(default_factory=dict)
+    families: Mapping[str, Family] = field(default_factory=dict)
 
     @property
     def bondings(self) -> list[Bonding]:
@@ -89,12 +125,12 @@ class SiteData:
     @property
     def example_ids(self) -> list[str]:
         """The Table 9 examples, in catalog order."""
-        return [e.id for e in self.catalog.example_manipulators]
+        return list(self.examples)
 
     @property
     def family_ids(self) -> list[str]:
         """The RRRS families of Table 2, in catalog order."""
-        return [f.id for f in self.catalog.rrrs_families]
+        return list(self.families)
 
 
 def gather(
@@ -124,7 +160,12 @@ def gather(
     """
     res = enumerate_bondings(catalog, mobilities, classes)
     cat = build_catalogue(res, seed=seed, digest=catalog.digest, use_cache=use_cache)
-    return SiteData(catalog, cat, seed)
+    examples = {e.id: _example(catalog, e.id, seed) for e in catalog.example_manipulators}
+    families = {
+        f.id: Family(family_subject(catalog, f.id), measure_printed_row(catalog, f.id, seed))
+        for f in catalog.rrrs_families
+    }
+    return SiteData(catalog, cat, seed, examples, families)
 
 
 def bonding_subject(site: SiteData, bonding: Bonding) -> LoopSubject:
@@ -147,19 +188,19 @@ def bonding_subject(site: SiteData, bonding: Bonding) -> LoopSubject:
     )
 
 
-def example_subject(site: SiteData, ident: str) -> LoopSubject:
-    """A Table 9 example as ``overcon export ex-9.N`` resolves it."""
-    subject = resolve(site.catalog, ident, site.seed)
+def _example(catalog: Catalog, ident: str, seed: int) -> Example:
+    """A Table 9 example as ``overcon export ex-9.N`` resolves it, with its readings."""
+    subject = resolve(catalog, ident, seed)
     assert isinstance(subject, LoopSubject)
-    return subject
+    return Example(subject, select_jobs(catalog, [ident])[0].readings(seed))
 
 
-def family_subject(site: SiteData, ident: str) -> RRRSSubject:
+def family_subject(catalog: Catalog, ident: str) -> RRRSSubject:
     """The genuine member of an RRRS family (``synth-rrrs ID`` with its defaults), walked along its motion."""
-    p = synthesize(site.catalog, ident)
+    p = synthesize(catalog, ident)
     c = solve(p, samples=RRRS_SAMPLES)
     path, start, periodic = walk(c)
-    fams = member_of(site.catalog, p) if c.mobile else ()
+    fams = member_of(catalog, p) if c.mobile else ()
     return RRRSSubject(ident, f"{ident}.yaml", p, c, path, start, periodic, tuple(fams))
 
 
@@ -231,14 +272,8 @@ def _bonding_row(site: SiteData, b: Bonding) -> Row:
 
 def _example_row(site: SiteData, ident: str) -> Row:
     ex = site.catalog.example(ident)
-    table = site.catalog.rule.tables[ex.cls]
     column = site.catalog.group(ex.group).column
-    c = example_subject(site, ident).certification
-    verdict = (
-        f"mobility {c.certificate.get('finite_mobility')} measured (expected {ex.mobility})"
-        if c.certificate
-        else c.reason
-    )
+    c = site.examples[ident].subject.certification
     return Row(
         "example",
         ident,
@@ -246,20 +281,20 @@ def _example_row(site: SiteData, ident: str) -> Row:
         ex.cls,
         (ex.group,),
         ex.mobility,
-        f"{table}{column}",
+        f"{site.catalog.rule.tables[ex.cls]}{column}",
         ex.notation,
-        "",
+        str(c.ee_dof) if c.ee_dof is not None else "",
         False,
         c.relation or "",
         "–",
-        verdict,
+        site.examples[ident].verdict,
         files_dir("example", ident) + "/drawing.svg",
     )
 
 
 def _family_row(site: SiteData, ident: str) -> Row:
     fam = site.catalog.family(ident)
-    s = family_subject(site, ident)
+    s = site.families[ident].subject
     return Row(
         "family",
         ident,
@@ -273,7 +308,7 @@ def _family_row(site: SiteData, ident: str) -> Row:
         False,
         fam.name,
         "–",
-        s.closure.verdict,
+        f"member: {s.closure.verdict}; printed row: {site.families[ident].printed.summary}",
         files_dir("family", ident) + "/closure.svg",
     )
 

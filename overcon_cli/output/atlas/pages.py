@@ -14,8 +14,6 @@ from typing import TYPE_CHECKING, Any
 from overcon_cli import __version__
 from overcon_cli.output.atlas.content import (
     bonding_subject,
-    example_subject,
-    family_subject,
     files_dir,
     motors_text,
     recommended_motors,
@@ -224,6 +222,7 @@ def loop_page(site: SiteData, s: LoopSubject, nav: Nav, out: Written, extra: dic
         "grounds": _grounds(s, ground),
         "mobility": s.mobility,
         "readings": [],
+        "printed": [],
         "certificate": _certificate(s),
         "downloads": _loop_downloads(out, base, s, ground),
         "commands": _commands(s),
@@ -245,26 +244,40 @@ def bonding_page(site: SiteData, ident: str, nav: Nav, out: Written) -> None:
 
 
 def example_page(site: SiteData, ident: str, nav: Nav, out: Written) -> None:
-    """A Table 9 example: as printed, and the project's certified construction."""
+    """A Table 9 example: its printed conditions read literally and measured, and the project's
+    construction (certified, or none)."""
     ex = site.catalog.example(ident)
-    s = example_subject(site, ident)
+    example = site.examples[ident]
+    s = example.subject
     article = "An" if ex.cls[0] in "aeiou" else "A"
+    built = (
+        f"The 3-D view and the certificate are the project's certified construction of its blocks "
+        f"under the relation {s.certification.relation} (overcon verify {ex.id} builds the same)."
+        if s.certified
+        else "No relation of the catalog builds its blocks: the project has no construction of it."
+    )
     lead = (
-        f"{ex.source} of the paper. {article} {ex.cls} manipulator of mobility {ex.mobility} from {ex.group} "
-        f"and {ex.ee_chain} (decoding confidence: {ex.confidence}). "
-        + (
-            f"The 3-D view and the certificate are the project's certified construction of its blocks "
-            f"(overcon verify {ex.id} builds the same)."
-            if s.certified
-            else "No relation of the catalog builds its blocks: the certificate says what its printed "
-            "block conditions measure."
-        )
+        f"{ex.source} of the paper: {article.lower()} {ex.cls} manipulator of mobility {ex.mobility} from "
+        f"{ex.group} and {ex.ee_chain} (decoding confidence: {ex.confidence}). Its printed conditions are "
+        f"built literally, on random parameters, and measured below. {built}"
     )
-    printed = [("printed notation", ex.notation), ("printed conditions", "; ".join(ex.conditions))]
-    printed.append(("source", ex.source))
-    loop_page(
-        site, s, nav, out, {"lead": lead, "readings": printed, "paper_title": "The paper's form (decoded)"}
-    )
+    readings = [
+        {
+            "name": r.reading.name,
+            "note": r.reading.note,
+            "conditions": list(r.reading.conditions),
+            "measures": r.measures,
+        }
+        for r in example.readings
+    ]
+    printed = [("printed notation", ex.notation), ("source", ex.source)]
+    extra = {
+        "lead": lead,
+        "printed": printed,
+        "readings": readings,
+        "paper_title": "The paper's form (decoded)",
+    }
+    loop_page(site, s, nav, out, extra)
 
 
 def _family_params(p: Any) -> list[tuple[str, str]]:
@@ -290,14 +303,13 @@ def _closure_rows(c: Any, fams: tuple[str, ...]) -> list[tuple[str, str]]:
 
 def family_page(site: SiteData, ident: str, nav: Nav, out: Written) -> None:
     """An RRRS family of Table 2: its genuine member moving, its closure, its printed row measured."""
-    from overcon_cli.design.table2 import measure_printed_row
     from overcon_cli.output.formats import params_yaml
     from overcon_cli.output.graphs import graph_text
     from overcon_cli.output.mjcf import subject_mjcf
     from overcon_cli.output.plots import plot_rrrs
 
     fam = site.catalog.family(ident)
-    s = family_subject(site, ident)
+    s, row = site.families[ident].subject, site.families[ident].printed
     base = files_dir("family", ident)
     picture(out, f"{base}/closure.svg", lambda p: plot_rrrs([(ident, s.closure)], p, title=fam.name))
     frames = s.frames(FRAMES)
@@ -305,7 +317,6 @@ def family_page(site: SiteData, ident: str, nav: Nav, out: Written) -> None:
     out.text(f"{base}/params.yaml", params_yaml(s.params))
     out.text(f"{base}/graph.graphml", graph_text(s.graph(), "graphml"))
     out.text(f"{base}/model.xml", subject_mjcf(s).xml)
-    row = measure_printed_row(site.catalog, ident, site.seed)
     printed = [
         (
             "placements built",
