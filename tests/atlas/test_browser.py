@@ -147,8 +147,10 @@ def test_the_site_works_from_a_static_web_server(atlas_site, watched) -> None:
     try:
         base = f"http://127.0.0.1:{server.server_address[1]}/"
         watched.goto(base + "index.html")
-        watched.page.wait_for_load_state("networkidle")  # the thumbnails in view, before leaving
-        watched.page.click(f"text={FEATURED}")
+        link = watched.page.locator(f"td.id a[href='bondings/{FEATURED}.html']")
+        link.scroll_into_view_if_needed()
+        watched.page.wait_for_load_state("networkidle")  # the thumbnails in view load before we leave
+        link.click()
         watched.page.wait_for_function("document.documentElement.dataset.ready === '1'", timeout=60_000)
         watched.page.wait_for_load_state("load")
         assert watched.page.url == base + f"bondings/{FEATURED}.html"

@@ -14,11 +14,11 @@ from __future__ import annotations
 import os
 import shutil
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from overcon_cli.design.parallel import ordered_map, resolve_jobs
 from overcon_cli.model.errors import DependencyError, OutputError
 from overcon_cli.output.atlas.content import KINDS, Row, SiteData, index_rows
 from overcon_cli.output.atlas.files import Written
@@ -39,8 +39,6 @@ MARKER = ".overcon-atlas"  #: the file that marks a directory as an atlas (safe 
 SECTIONS = {"bonding": "bondings", "example": "examples", "family": "families"}
 STATIC = ("atlas.css", "atlas.js")
 Task = tuple[str, str, dict[str, Any]]  # kind, id, nav
-
-_SITE: SiteData | None = None  # the site a worker process renders from
 
 
 @dataclass(frozen=True)
@@ -89,8 +87,7 @@ def plotly_js() -> bytes:
 
 def default_jobs() -> int:
     """Worker processes by default: the CPUs this process may use, at most 8."""
-    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
-    return max(1, min(8, cpus))
+    return min(8, resolve_jobs("auto"))
 
 
 def check_target(out: str | os.PathLike[str]) -> Path:
@@ -126,20 +123,14 @@ def _prepare(out: Path) -> None:
         raise OutputError(f"{out}: cannot create: {exc.strerror or exc}") from None
 
 
-def _init(site: SiteData) -> None:
-    global _SITE
-    _SITE = site
-
-
-def _render(task: tuple[str, str, dict[str, Any], str]) -> dict[str, int]:
-    """Make one page in this process (a worker, or the parent when not parallel)."""
+def _render(site: SiteData, task: tuple[str, str, dict[str, Any], str]) -> dict[str, int]:
+    """Make one page (in a worker, or in this process when not parallel)."""
     from overcon_cli.output.atlas import pages
 
     kind, ident, nav, root = task
-    assert _SITE is not None
     out = Written(Path(root))
     make = {"bonding": pages.bonding_page, "example": pages.example_page, "family": pages.family_page}[kind]
-    make(_SITE, ident, pages.Nav(**nav), out)
+    make(site, ident, pages.Nav(**nav), out)
     return out.sizes
 
 
@@ -272,19 +263,10 @@ def build_site(
     tasks = [t for t, r in zip(_tasks(rows, root), _ordered(rows), strict=True) if only is None or only(r)]
     workers = jobs if jobs is not None else default_jobs()
     try:
-        if workers <= 1:
-            _init(site)
-            results = (_render(t) for t in tasks)
-            for sizes in results:
-                out.sizes.update(sizes)
-                if progress is not None:
-                    progress()
-        else:
-            with ProcessPoolExecutor(max_workers=workers, initializer=_init, initargs=(site,)) as pool:
-                for sizes in pool.map(_render, tasks, chunksize=2):
-                    out.sizes.update(sizes)
-                    if progress is not None:
-                        progress()
+        for sizes in ordered_map(_render, site, tasks, workers, chunk=2):
+            out.sizes.update(sizes)
+            if progress is not None:
+                progress()
         _index(site, rows, out)
         _assets(out)
         out.text(MARKER, "overcon atlas: this directory is rebuilt by 'overcon atlas'\n")
