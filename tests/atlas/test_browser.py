@@ -4,7 +4,9 @@ and the site works from file:// and from a static web server; the animate HTML p
 from __future__ import annotations
 
 import functools
+import hashlib
 import http.server
+import json
 import os
 import threading
 from pathlib import Path
@@ -169,7 +171,8 @@ def _not_blank(path: Path) -> None:
 
 
 def test_screenshots_of_the_index_and_a_bonding_page(atlas_site, watched, tmp_path) -> None:
-    """The README's pictures; written to docs/pictures/ with OVERCON_ATLAS_PICTURES=1."""
+    """The README's pictures; written to docs/pictures/ (and recorded in its pictures.json) with
+    OVERCON_ATLAS_PICTURES=1."""
     shots = {  # name: page, height of the picture, the M filter
         "atlas_index.png": (_url(atlas_site / "index.html"), 1100, "3"),
         "atlas_bonding.png": (_url(atlas_site / "bondings" / f"{FEATURED}.html"), 1420, None),
@@ -188,6 +191,13 @@ def test_screenshots_of_the_index_and_a_bonding_page(atlas_site, watched, tmp_pa
         out = (PICTURES if keep else tmp_path) / name
         watched.page.screenshot(path=str(out))
         _not_blank(out)
+    if keep:  # docs/pictures/pictures.json records every README picture's SHA-256
+        manifest_path = PICTURES / "pictures.json"
+        manifest = json.loads(manifest_path.read_text(encoding="utf-8"))
+        for name in shots:
+            manifest[name] = {"sha256": hashlib.sha256((PICTURES / name).read_bytes()).hexdigest()}
+        text = json.dumps(dict(sorted(manifest.items())), indent=2, ensure_ascii=False) + "\n"
+        manifest_path.write_text(text, encoding="utf-8")
     assert watched.errors == []
 
 
