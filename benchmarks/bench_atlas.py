@@ -96,7 +96,7 @@ def main() -> None:
         ready = _interactive(out / "index.html")
     pages = sum(res.pages.values())
     print(
-        f"catalogue: certified {len(site.bondings)} bondings in {cold:.1f} s cold, read back in {warm:.2f} s"
+        f"certificates: {len(site.bondings)} bondings certified in {cold:.1f} s cold, read back in {warm:.2f} s"
     )
     print(
         f"whole site, {args.jobs} worker(s), warm cache: {whole:.1f} s for {pages} pages "

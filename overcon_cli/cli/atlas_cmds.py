@@ -53,7 +53,7 @@ def atlas_cmd(out: str, seed: int, jobs: int | None, no_cache: bool) -> None:
     st = state()
     cat = st.catalog()
     site = gather(cat, seed, use_cache=not no_cache)
-    st.log(f"{len(site.bondings)} certified bondings; {site.catalogue.cache_note}")
+    st.log(f"{len(site.bondings)} certified bondings; {site.certified.cache_note}")
     total = len(site.bondings) + len(site.example_ids) + len(site.family_ids)
     with progress(total, "building pages") as bar:
         res = build_site(site, out, jobs=jobs, progress=bar.advance)

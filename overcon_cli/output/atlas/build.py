@@ -149,8 +149,8 @@ def _tasks(rows: Sequence[Row], root: Path) -> list[tuple[str, str, dict[str, An
 
 
 def _count_table(site: SiteData) -> dict[str, Any]:
-    counts = site.catalogue.counts()
-    ee = site.catalogue.ee_full()
+    counts = site.certified.counts()
+    ee = site.certified.ee_full()
     columns = sorted({c for row in counts.values() for c in row if c != "total"})
     rows: list[dict[str, Any]] = [
         {

@@ -1,6 +1,6 @@
 """What the atlas shows, gathered from the design layer (no HTML here).
 
-The certified bondings come from one :class:`~overcon_cli.design.certified.Catalogue` (the object
+The certified bondings come from one :class:`~overcon_cli.design.certified.CertifiedBondings` (the object
 ``overcon enumerate`` lists and counts, read from the same on-disk cache), so every count the
 site prints is the enumeration's own. Table 9 examples and the six RRRS families of Table 2 come
 from the catalog: an example through :func:`~overcon_cli.design.subjects.resolve` (as ``overcon
@@ -9,7 +9,7 @@ verify ex-9.N`` builds it), a family as its genuine member (the ``synth-rrrs`` d
 >>> from overcon_cli.data.catalog import load_catalog
 >>> site = gather(load_catalog(), use_cache=False, mobilities=[2], classes=["angular"])
 >>> rows = index_rows(site)
->>> sum(r.kind == "bonding" for r in rows) == site.catalogue.counts()[2]["total"]
+>>> sum(r.kind == "bonding" for r in rows) == site.certified.counts()[2]["total"]
 True
 """
 
@@ -19,7 +19,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from overcon_cli.design.certified import Catalogue, build_catalogue
+from overcon_cli.design.certified import CertifiedBondings, certify_all
 from overcon_cli.design.enumeration import enumerate_bondings
 from overcon_cli.design.rrrs_families import member_of, synthesize
 from overcon_cli.design.subjects import RRRS_SAMPLES, LoopSubject, RRRSSubject, resolve
@@ -27,11 +27,14 @@ from overcon_cli.design.table2 import PrintedRow, measure_printed_row
 from overcon_cli.design.verification import select_jobs
 from overcon_cli.kinematics.rrrs import solve
 from overcon_cli.kinematics.rrrs.walk import walk
+from overcon_cli.model.conditions import loop_conditions
+from overcon_cli.model.notation import loop_notation
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog
     from overcon_cli.design.enumeration import Bonding
     from overcon_cli.design.table9 import ReadingResult
+    from overcon_cli.model.types import ConditionClass
 
 __all__ = [
     "Example",
@@ -101,7 +104,7 @@ class SiteData:
     ----------
     catalog : Catalog
         The catalog in use.
-    catalogue : Catalogue
+    certified : CertifiedBondings
         Every candidate bonding with its certification (the listed ones are the certified).
     seed : int
         Seed of the witness geometries (and of the readings and printed rows).
@@ -112,7 +115,7 @@ class SiteData:
     """
 
     catalog: Catalog
-    catalogue: Catalogue
+    certified: CertifiedBondings
     seed: int
     examples: Mapping[str, Example] = field(default_factory=dict)
     families: Mapping[str, Family] = field(default_factory=dict)
@@ -120,7 +123,7 @@ class SiteData:
     @property
     def bondings(self) -> list[Bonding]:
         """The certified bondings, in enumeration order."""
-        return self.catalogue.listed()
+        return self.certified.listed()
 
     @property
     def example_ids(self) -> list[str]:
@@ -138,9 +141,9 @@ def gather(
     seed: int = 0,
     use_cache: bool = True,
     mobilities: Sequence[int] | None = None,
-    classes: Sequence[str] | None = None,
+    classes: Sequence[ConditionClass] | None = None,
 ) -> SiteData:
-    """The certified catalogue of every class and mobility (as ``overcon enumerate --conditions all``).
+    """The certified bondings of every class and mobility (as ``overcon enumerate --conditions all``).
 
     Parameters
     ----------
@@ -159,7 +162,7 @@ def gather(
         The data of the site.
     """
     res = enumerate_bondings(catalog, mobilities, classes)
-    cat = build_catalogue(res, seed=seed, digest=catalog.digest, use_cache=use_cache)
+    cat = certify_all(res, seed=seed, use_cache=use_cache)
     examples = {e.id: _example(catalog, e.id, seed) for e in catalog.example_manipulators}
     families = {
         f.id: Family(family_subject(catalog, f.id), measure_printed_row(catalog, f.id, seed))
@@ -169,7 +172,7 @@ def gather(
 
 
 def bonding_subject(site: SiteData, bonding: Bonding) -> LoopSubject:
-    """The bonding as ``overcon export``/``draw`` resolve it, with the catalogue's certification."""
+    """The bonding as ``overcon export``/``draw`` resolve it, with its cached certification."""
     u, a = site.catalog.style("unicode"), site.catalog.style("ascii")
     loop = bonding.loop
     return LoopSubject(
@@ -178,11 +181,11 @@ def bonding_subject(site: SiteData, bonding: Bonding) -> LoopSubject:
         bonding.group.cls,
         loop,
         bonding.mobility,
-        site.catalogue.certifications[bonding.id],
-        loop.notation(u),
-        loop.notation(a),
-        loop.conditions(u, "dh"),
-        loop.conditions(a, "paper"),
+        site.certified.certifications[bonding.id],
+        loop_notation(loop, u),
+        loop_notation(loop, a),
+        tuple(loop_conditions(loop, "dh", u)),
+        tuple(loop_conditions(loop, "paper", a)),
         bonding.relation.id if bonding.relation is not None else None,
         site.seed,
     )
@@ -249,7 +252,7 @@ class Row:
 
 
 def _bonding_row(site: SiteData, b: Bonding) -> Row:
-    c = site.catalogue.certifications[b.id]
+    c = site.certified.certifications[b.id]
     s = bonding_subject(site, b)
     g = s.default_ground()
     return Row(
