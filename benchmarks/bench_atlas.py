@@ -95,9 +95,7 @@ def main() -> None:
         plotly = (out / "assets" / "plotly.min.js").stat().st_size
         ready = _interactive(out / "index.html")
     pages = sum(res.pages.values())
-    print(
-        f"certificates: {len(site.bondings)} bondings certified in {cold:.1f} s cold, read back in {warm:.2f} s"
-    )
+    print(f"certificates: {len(site.bondings)} bondings, {cold:.1f} s cold, read back in {warm:.2f} s")
     print(
         f"whole site, {args.jobs} worker(s), warm cache: {whole:.1f} s for {pages} pages "
         f"({res.pages}), {len(res.files)} files (budget < 120 s on 2 cores)"

@@ -16,8 +16,6 @@ joint itself, so it moves with it and stays readable in every frame.
 
 from __future__ import annotations
 
-import html
-import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -30,10 +28,17 @@ import numpy as np
 from matplotlib import animation
 from numpy.typing import ArrayLike, NDArray
 
-from overcon_cli.kinematics.se3 import leg_links, model_size, unit
 from overcon_cli.model.loop import link_joints
 from overcon_cli.model.text import plot_text
-from overcon_cli.output.sites import SHARED_TOL, site_shifts
+from overcon_cli.output.loop_view import (
+    Frame,
+    axis_segment,
+    common_points,
+    link_legs,
+    loop_sites,
+    rrrs_loop_frames,
+)
+from overcon_cli.output.player import html_document
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -41,21 +46,9 @@ if TYPE_CHECKING:
 
     from overcon_cli.design.subjects import Subject
 
-__all__ = [
-    "animate_loop",
-    "animate_rrrs",
-    "animate_subject",
-    "axis_segment",
-    "common_points",
-    "draw_frame",
-    "html_document",
-    "link_legs",
-    "loop_sites",
-    "rrrs_loop_frames",
-]
+__all__ = ["animate_loop", "animate_rrrs", "animate_subject", "draw_frame", "loop_sites"]
 
 FArray = NDArray[np.float64]
-Frame = tuple[ArrayLike, ArrayLike]
 EE_COLOUR = "#dd6b20"
 GROUND_COLOUR = "#2d3748"
 LINK_COLOUR = "#4a78b5"
@@ -66,52 +59,6 @@ BALL_COLOUR = "#805ad5"
 COMMON_COLOUR = "#6b46c1"
 STILL_DPI = 130
 SUFFIXES = (".gif", ".html", ".mp4")
-# to_jshtml links Font Awesome from a CDN for its button icons: each icon becomes an inline SVG
-# (drawn shapes render with any font, and nothing is fetched)
-_ICON_PATHS = {
-    "fast-backward": "M15 2 9 8l6 6zM9 2 3 8l6 6zM1 2h2v12H1z",
-    "step-backward": "M13 2 5 8l8 6zM3 2h2v12H3z",
-    "play-backward": "M12 2 2 8l10 6z",
-    "play": "M4 2l10 6-10 6z",
-    "pause": "M3 2h4v12H3zM9 2h4v12H9z",
-    "step-forward": "M3 2l8 6-8 6zM11 2h2v12h-2z",
-    "fast-forward": "M1 2l6 6-6 6zM7 2l6 6-6 6zM13 2h2v12h-2z",
-    "minus": "M2 7h12v2H2z",
-    "plus": "M7 2h2v5h5v2H9v5H7V9H2V7h5z",
-}
-_ICON = re.compile(r'<i class="fa fa-([a-z-]+)( fa-flip-horizontal)?"></i>')
-_CDN_LINK = re.compile(r"<link[^>]*font-awesome[^>]*>", re.S)
-_ANIM_ID = re.compile(r'id="_anim_img([0-9a-f]+)"')
-_ICON_CSS = (
-    "<style>.anim-buttons button{display:inline-flex;align-items:center;justify-content:center;"
-    "min-width:2.2em;min-height:2em}.anim-icon{width:16px;height:16px}</style>"
-)
-
-
-def loop_sites(frames: Sequence[Frame], offset: float = 0.3) -> tuple[list[FArray], list[FArray], float]:
-    """Joint sites and unit directions per frame, and the model size (from the first frame).
-
-    Joints whose given points coincide at the first frame are moved ``offset * size`` along their
-    axis, toward the centroid of the first frame's points; the signed offset is kept for all
-    frames.
-    """
-    if not frames:
-        raise ValueError("no frames")
-    p0 = np.asarray(frames[0][0], dtype=float)
-    d0 = unit(np.asarray(frames[0][1], dtype=float))
-    if p0.ndim != 2 or p0.shape[1] != 3 or d0.shape != p0.shape:
-        raise ValueError("each frame must be (points (n, 3), dirs (n, 3))")
-    size = model_size(p0)
-    shift = site_shifts(p0, d0, offset)
-    sites, dirs = [], []
-    for pts, ds in frames:
-        p = np.asarray(pts, dtype=float)
-        d = unit(np.asarray(ds, dtype=float))
-        if p.shape != p0.shape or d.shape != p0.shape:
-            raise ValueError("all frames must have the same number of joints")
-        sites.append(p + shift[:, None] * d)
-        dirs.append(d)
-    return sites, dirs, size
 
 
 class _Scene:
@@ -195,34 +142,6 @@ class _Scene:
         return [*self.links, *self.axes, self.pins, self.motor_pins, self.centres]
 
 
-def axis_segment(
-    site: FArray, direction: FArray, given: FArray | None, half: float, size: float
-) -> tuple[FArray, FArray]:
-    """End points of a joint axis drawn through its site.
-
-    ``half`` either way along the axis; a joint moved off a common point (an S block, a triad) is
-    drawn from just beyond the common point ``given`` to ``half`` past its site, so that the
-    drawn axes still meet there.
-
-    Examples
-    --------
-    >>> z = np.array([0.0, 0.0, 1.0])
-    >>> a, b = axis_segment(np.zeros(3), z, None, 0.5, 1.0)
-    >>> a.tolist(), b.tolist()
-    ([0.0, 0.0, -0.5], [0.0, 0.0, 0.5])
-    >>> a, b = axis_segment(z, z, np.zeros(3), 0.5, 1.0)
-    >>> a.tolist(), b.tolist()
-    ([0.0, 0.0, -0.15], [0.0, 0.0, 1.5])
-    """
-    a, b = site - half * direction, site + half * direction
-    if given is not None:
-        v = site - given
-        norm = float(np.linalg.norm(v))
-        if norm > 1e-9 * size:
-            a, b = given - 0.15 * v, site + half * v / norm
-    return a, b
-
-
 def _label_style(motor: bool) -> dict[str, Any]:
     """A joint number drawn on its joint: a small disc (red for a motor), the number inside."""
     face, text = (MOTOR_COLOUR, "white") if motor else ("white", "#1a202c")
@@ -266,32 +185,6 @@ def _figure(
     return fig, ax
 
 
-def common_points(points: FArray, size: float, ball: set[int]) -> list[list[int]]:
-    """Groups (0-based) of two or more hinges whose given points coincide (an S block, a triad)."""
-    out: list[list[int]] = []
-    seen: set[int] = set()
-    for i in range(len(points)):
-        if i in seen or i + 1 in ball:
-            continue
-        same = [
-            j
-            for j in range(len(points))
-            if j + 1 not in ball and np.linalg.norm(points[j] - points[i]) < SHARED_TOL * size
-        ]
-        if len(same) >= 2:
-            out.append(same)
-            seen.update(same)
-    return out
-
-
-def link_legs(n: int, ee: int | None, ground: int | None) -> dict[int, int]:
-    """Links strictly between the ground and the ee link: 0 forward (leg 1), 1 backward (leg 2)."""
-    if ee is None or ground is None or ee == ground:
-        return {}
-    fwd, bwd = leg_links(n, ground, ee)
-    return dict.fromkeys(fwd, 0) | dict.fromkeys(bwd, 1)
-
-
 def _legend(
     ax: Axes, ee: bool, ground: bool, ball: bool, legs: bool = False, motor: str = "", common: bool = False
 ) -> None:
@@ -317,40 +210,6 @@ def _legend(
     if common:
         h.append(Line2D([], [], marker="x", ls="", ms=8, mew=2, color=COMMON_COLOUR, label="axes meet here"))
     ax.legend(handles=h, loc="upper left", fontsize=8, frameon=False)
-
-
-def _icon(m: re.Match[str]) -> str:
-    name = "play-backward" if m.group(1) == "play" and m.group(2) else m.group(1)
-    path = _ICON_PATHS.get(name, _ICON_PATHS["play"])
-    return (
-        '<svg class="anim-icon" viewBox="0 0 16 16" width="16" height="16" aria-hidden="true" '
-        f'focusable="false"><path fill="currentColor" d="{path}"/></svg>'
-    )
-
-
-def html_document(body: str, title: str, autoplay: bool = False) -> str:
-    """A self-contained page around matplotlib's ``to_jshtml`` player.
-
-    The Font Awesome link (a CDN) goes, every button icon becomes an inline SVG (it renders with
-    any font), the random element id becomes a fixed one (the same frames give the same bytes),
-    and ``autoplay`` starts the player when the page opens.
-
-    Examples
-    --------
-    >>> doc = html_document('<img id="_anim_img0a1b"><i class="fa fa-play"></i>', "t", autoplay=True)
-    >>> "<svg" in doc and "fa-play" not in doc and "anim0a1b" not in doc and "play_animation" in doc
-    True
-    """
-    body = _CDN_LINK.sub("", body)
-    found = _ANIM_ID.search(body)
-    if found is not None:
-        body = body.replace(found.group(1), "overcon")
-    body = _ICON.sub(_icon, body)
-    start = "<script>setTimeout(function(){animovercon.play_animation();},0);</script>\n" if autoplay else ""
-    return (
-        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
-        f"<title>{html.escape(title)}</title>{_ICON_CSS}</head>\n<body>\n{body}\n{start}</body></html>\n"
-    )
 
 
 def _save(
@@ -494,19 +353,6 @@ def draw_frame(
     path = Path(path)
     _save_still(fig, path)
     return path
-
-
-def rrrs_loop_frames(frames: Sequence[tuple[ArrayLike, ArrayLike, ArrayLike]]) -> list[Frame]:
-    out: list[Frame] = []
-    for hp, hd, c in frames:
-        hp, hd = np.asarray(hp, dtype=float), np.asarray(hd, dtype=float)
-        c = np.asarray(c, dtype=float).reshape(1, 3)
-        if hp.shape != (3, 3) or hd.shape != (3, 3):
-            raise ValueError("each RRRS frame is (hinge_points (3, 3), hinge_dirs (3, 3), centre)")
-        v = hp[0] - c[0]
-        v = v if np.linalg.norm(v) > 1e-12 else np.array([0.0, 0.0, 1.0])
-        out.append((np.vstack([hp, c]), np.vstack([hd, v[None, :]])))
-    return out
 
 
 def _rrrs_scene(lf: list[Frame], title: str, elev: float, azim: float) -> tuple[Figure, _Scene]:

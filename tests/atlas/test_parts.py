@@ -12,9 +12,10 @@ from overcon_cli.cli import cli
 from overcon_cli.design.rrrs_families import holds
 from overcon_cli.design.table2 import measure_printed_row, printed_placement
 from overcon_cli.kinematics.se3 import leg_links
-from overcon_cli.output.animate import animate_loop, html_document
+from overcon_cli.output.animate import animate_loop
 from overcon_cli.output.atlas.files import script_json
 from overcon_cli.output.atlas.scene import loop_figure, rrrs_figure
+from overcon_cli.output.player import html_document
 
 
 @pytest.fixture(scope="module")

@@ -27,8 +27,6 @@ from overcon_cli.design.table2 import PrintedRow, measure_printed_row
 from overcon_cli.design.verification import select_jobs
 from overcon_cli.kinematics.rrrs import solve
 from overcon_cli.kinematics.rrrs.walk import walk
-from overcon_cli.model.conditions import loop_conditions
-from overcon_cli.model.notation import loop_notation
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog
@@ -173,22 +171,7 @@ def gather(
 
 def bonding_subject(site: SiteData, bonding: Bonding) -> LoopSubject:
     """The bonding as ``overcon export``/``draw`` resolve it, with its cached certification."""
-    u, a = site.catalog.style("unicode"), site.catalog.style("ascii")
-    loop = bonding.loop
-    return LoopSubject(
-        bonding.id,
-        "bonding",
-        bonding.group.cls,
-        loop,
-        bonding.mobility,
-        site.certified.certifications[bonding.id],
-        loop_notation(loop, u),
-        loop_notation(loop, a),
-        tuple(loop_conditions(loop, "dh", u)),
-        tuple(loop_conditions(loop, "paper", a)),
-        bonding.relation.id if bonding.relation is not None else None,
-        site.seed,
-    )
+    return site.certified[bonding.id].subject()
 
 
 def _example(catalog: Catalog, ident: str, seed: int) -> Example:

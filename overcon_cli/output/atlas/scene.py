@@ -5,10 +5,10 @@ site's assets and draws it). Each frame is the loop at one configuration of its 
 
 * links are segments between joint sites, coloured by leg (ground to end effector, both ways
   round the loop), the end-effector link thick orange, the ground link thick dark grey;
-* every joint axis is a short grey segment through its site (:func:`~overcon_cli.output.animate.
-  axis_segment`: axes of a common point drawn to meet there, marked ``x``); joints sharing a
-  point are moved along their axes as in ``overcon animate`` (:func:`~overcon_cli.output.animate.
-  loop_sites`);
+* every joint axis is a short grey segment through its site
+  (:func:`~overcon_cli.output.loop_view.axis_segment`: axes of a common point drawn to meet
+  there, marked ``x``); joints sharing a point are moved along their axes as in ``overcon
+  animate`` (:func:`~overcon_cli.output.loop_view.loop_sites`);
 * each joint carries its number, drawn at the joint in every frame; motors are red, a spherical
   joint (RRRS) purple.
 
@@ -40,11 +40,8 @@ from overcon_cli.output.animate import (
     LEG_COLOURS,
     LINK_COLOUR,
     MOTOR_COLOUR,
-    axis_segment,
-    common_points,
-    link_legs,
-    loop_sites,
 )
+from overcon_cli.output.loop_view import axis_segment, common_points, link_legs, loop_sites, rrrs_loop_frames
 
 __all__ = ["DIGITS", "loop_figure", "rrrs_figure"]
 
@@ -281,6 +278,4 @@ def rrrs_figure(frames: Sequence[tuple[ArrayLike, ArrayLike, ArrayLike]], title:
     dict
         As :func:`loop_figure`.
     """
-    from overcon_cli.output.animate import rrrs_loop_frames
-
     return loop_figure(rrrs_loop_frames(frames), None, 4, (1,), title, frozenset({4}))
