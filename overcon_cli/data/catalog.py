@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from overcon_cli.data.fields import Field, Spec, read_fields
+from overcon_cli.data.files import read_bytes
 from overcon_cli.data.records import (
     BondingRule,
     Catalog,
@@ -119,6 +120,22 @@ def _load_default() -> Catalog:
 
 
 def _read_text(root: Traversable | Path, name: str, where: str) -> str:
+    """A catalog file's text; a ``--catalog`` directory's files are read as params files are
+    (regular files only: a FIFO or device is refused before it is opened, never waited on)."""
+    if isinstance(root, Path):
+        try:
+            data = read_bytes(root / name, MAX_BYTES)
+        except InputError as exc:
+            raise CatalogError(where, None, exc.reason) from None
+    else:  # the packaged catalog
+        data = _read_resource(root, name, where)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise CatalogError(where, None, "cannot read: UnicodeDecodeError") from None
+
+
+def _read_resource(root: Traversable, name: str, where: str) -> bytes:
     try:
         with root.joinpath(name).open("rb") as fh:
             data = fh.read(MAX_BYTES + 1)
@@ -128,10 +145,7 @@ def _read_text(root: Traversable | Path, name: str, where: str) -> str:
         raise CatalogError(where, None, f"cannot read: {type(exc).__name__}") from None
     if len(data) > MAX_BYTES:
         raise CatalogError(where, None, f"file larger than {MAX_BYTES} bytes")
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise CatalogError(where, None, "cannot read: UnicodeDecodeError") from None
+    return data
 
 
 def _document(text: str, where: str, spec: Spec) -> tuple[list[dict[str, Any]], dict[str, Any]]:
