@@ -86,7 +86,7 @@ def check_rrrs(
     or an output could not be written; 3 internal error; 130 interrupted (Ctrl-C); 141 output
     cut short (broken pipe).
     """
-    from overcon_cli.design.parallel import crashed_check, pool_mapper
+    from overcon_cli.design.parallel import crashed_check, pool_mapper, without_samples
     from overcon_cli.design.rrrs_batch import CheckSettings, check_batch
     from overcon_cli.output import views
     from overcon_cli.output.render import progress
@@ -102,7 +102,8 @@ def check_rrrs(
     sink = _Sink(views.check_writer(st.fmt, sys.stdout, samples, tol, st.run_info()), table_out, plot_out)
     try:
         with progress(None, "checking") as bar:
-            mapper = pool_mapper(n_jobs, crashed_check)
+            slim = None if table_out or plot_out else without_samples  # what the workers send back
+            mapper = pool_mapper(n_jobs, crashed_check, slim)
             for r in check_batch(files, settings, recursive=recursive, read_stdin=_read_stdin, mapper=mapper):
                 sink.add(r)
                 bar.advance()

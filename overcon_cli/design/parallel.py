@@ -45,6 +45,7 @@ __all__ = [
     "pool_mapper",
     "resolve_jobs",
     "sigint_ignored",
+    "without_samples",
 ]
 
 T = TypeVar("T")
@@ -243,20 +244,55 @@ def _call(fn: Callable[[T], R], item: T) -> R:
     return fn(item)
 
 
+def _call_then(fns: tuple[Callable[[T], R], Callable[[R], R]], item: T) -> R:
+    return fns[1](fns[0](item))
+
+
 def pool_mapper(
-    jobs: int, on_crash: Callable[[Any, str], Any] | None = None
+    jobs: int,
+    on_crash: Callable[[Any, str], Any] | None = None,
+    reduce: Callable[[Any], Any] | None = None,
 ) -> Callable[[Callable[[T], R], Iterable[T]], Iterator[R]]:
     """A ``mapper(function, items)`` shaped like ``map`` that runs on ``jobs`` worker processes
     (:func:`ordered_map`, ``function`` sent once to each worker): results in input order.
+
+    ``reduce``, applied to each result in the worker before it is sent back (``jobs > 1`` only),
+    drops what the caller does not need, so less crosses between processes.
 
     >>> list(pool_mapper(1)(abs, [-1, 2, -3]))
     [1, 2, 3]
     """
 
     def mapper(fn: Callable[[T], R], items: Iterable[T]) -> Iterator[R]:
-        return ordered_map(_call, fn, items, jobs, on_crash)
+        if reduce is None or jobs <= 1:
+            return ordered_map(_call, fn, items, jobs, on_crash)
+        return ordered_map(_call_then, (fn, reduce), items, jobs, on_crash)
 
     return mapper
+
+
+def without_samples(r: CheckResult) -> CheckResult:
+    """``r`` without the per-sample arrays of its closure (only ``--table`` and ``--plot`` draw
+    them; the records come from the summaries), about 40 times smaller to send back.
+
+    >>> from overcon_cli.data.catalog import load_catalog
+    >>> from overcon_cli.design.rrrs_batch import CheckSettings, Task, check_one
+    >>> r = check_one(Task("examples/mobile.yaml"), CheckSettings.of(load_catalog(), samples=360))
+    >>> without_samples(r).to_record() == r.to_record(), len(without_samples(r).closure.alpha13)
+    (True, 0)
+    """
+    import dataclasses
+
+    import numpy as np
+
+    c = r.closure
+    if c is None:
+        return r
+    none, never = np.empty(0), np.empty(0, dtype=bool)
+    branches = tuple(
+        dataclasses.replace(b, alpha35=none, alpha57=none, residual=none, closed=never) for b in c.branches
+    )
+    return dataclasses.replace(r, closure=dataclasses.replace(c, alpha13=none, branches=branches))
 
 
 def crashed_check(task: Task, why: str) -> CheckResult:
