@@ -59,7 +59,7 @@ __all__ = [
 OUTCOMES = ("full-turn", "limited", "idle", "rigid", "unassemblable", "no-member", "error")
 MAX_POINTS = 10**8  #: the largest grid (the records of 10^8 points are some 30 GB of CSV)
 MAX_PARTITION = 10**6
-SCHEMA = 1  #: version of the record layout, part of the spec's hash
+SCHEMA = 2  #: version of the record layout, part of the spec's hash
 
 #: Columns after the varied keys (``index`` first, then one column per varied key).
 COLUMNS = (
@@ -71,6 +71,8 @@ COLUMNS = (
     "alpha57_range",
     "assemblies",
     "families",
+    "closure_gap",
+    "closure_gap_at_deg",
     "reason",
 )
 
@@ -337,6 +339,9 @@ def classify(spec: SweepSpec, index: int) -> dict[str, Any]:
         assemblies=len(c.assemblies),
         families=list(r.families),
         reason=one_line(c.reason, 300),
+        # how far the loop is from closing over its inputs (issue 19): None until the closure reports it
+        closure_gap=getattr(c, "closure_gap", None),
+        closure_gap_at_deg=getattr(c, "closure_gap_at_deg", None),
     )
     out: dict[str, Any] = finite_data(rec)
     return out

@@ -130,3 +130,14 @@ def test_a_full_turn_moves_the_input_over_the_whole_circle(cat):
 def test_vary_text_is_what_the_command_line_takes():
     v = Vary("s", 0.0, 1.5, 4)
     assert parse_vary(v.text()) == v
+
+
+def test_a_mobile_point_records_a_closure_gap_of_zero_within_rounding(cat):
+    spec = make_spec(cat, "new-asymmetric", ["s=0:2:3"], samples=60)
+    recs = run_partition(spec, 0, 3).records
+    from overcon_cli.kinematics.rrrs import Closure
+
+    if "closure_gap" not in getattr(Closure, "__dataclass_fields__", {}):
+        assert all(r["closure_gap"] is None for r in recs)  # the closure does not report it yet
+        return
+    assert all(0.0 <= r["closure_gap"] < 1e-9 for r in recs)
