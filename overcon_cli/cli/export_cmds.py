@@ -122,18 +122,22 @@ def _saving(path: str, call: Any, *args: Any, **kwargs: Any) -> Any:
 )
 @options.output_file("Output file ('-' for stdout).", allow_dash=True)
 @ground_option
+@options.motors_option
 @seed_option
 @common
-def export_cmd(target: str, to: str | None, out: str, ground: int | None, seed: int) -> None:
+def export_cmd(
+    target: str, to: str | None, out: str, ground: int | None, motors: tuple[int, ...] | None, seed: int
+) -> None:
     """Export a bonding, group, example or RRRS linkage as a graph or a MuJoCo (MJCF) model.
 
     Graphs (graphml, gml, json with networkx's writers; dot): links are nodes (role, junction),
     joints are edges (joint number, kind P/S/T/L, or R/SPH for RRRS, and block); graph
     attributes carry the id, mobility, ee link, conditions (DH and paper), notation, relation and
     whether it is certified. mjcf: the certified witness geometry as a tree of bodies from the
-    ground link, the loop cut at one joint and closed by <equality> constraints, one position
-    actuator on each leg's first joint (RRRS: hinge 1), contacts off. Writing MJCF does not need
-    mujoco; open it with 'python -m mujoco.viewer --mjcf=FILE'.
+    ground link, the loop cut at one joint and closed by <equality> constraints, a position
+    actuator and a jointpos sensor on each of the M motors (the recommended set, or --motors;
+    RRRS: hinge 1), each motor's range where it turns with the others held, contacts off.
+    Writing MJCF does not need mujoco; open it with 'python -m mujoco.viewer --mjcf=FILE'.
     """
     fmt = to or SUFFIX_FORMATS.get(Path(out).suffix.lower())
     if fmt is None:
@@ -142,16 +146,18 @@ def export_cmd(target: str, to: str | None, out: str, ground: int | None, seed: 
     subject = _resolve(target, seed)
     g = subject.pick_ground(ground)
     if fmt == "mjcf":
-        from overcon_cli.output.mjcf import subject_mjcf
+        from overcon_cli.output.mjcf import motor_sentence, subject_mjcf
 
-        exp = subject_mjcf(subject, g)
+        exp = subject_mjcf(subject, g, motors=motors)
         _write_text(out, exp.xml)
-        st.info(
-            f"wrote {_where(out)}: MJCF of {subject.id}, ground link {exp.ground_link}, "
-            f"motor{'s' if len(exp.motors) > 1 else ''} on joint{'s' if len(exp.motors) > 1 else ''} "
-            + " and ".join(map(str, exp.motors))
-        )
+        head = f"wrote {_where(out)}: MJCF of {subject.id}, ground link {exp.ground_link}"
+        st.info(f"{head}, {motor_sentence(exp.motors)}")
+        for m, lo, hi in exp.limited:
+            why = "an actuation singularity with the other motors held"
+            st.info(f"joint {m} turns {lo:+.3g}..{hi:+.3g} rad only ({why})")
         return
+    if motors is not None:
+        raise click.UsageError("--motors is for --to mjcf")
     from overcon_cli.design.subjects import LoopSubject
     from overcon_cli.output.graphs import graph_text
 
@@ -195,18 +201,27 @@ def _draw_ground(value: str | None) -> int | str | None:
     "ground_text",
     default=None,
     metavar="LINK|auto|none",
-    help="Ground link to highlight with its two legs and motors (auto: the certified ground with the "
-    "largest ee DoF; none: the architecture only).",
+    help="Ground link to highlight with its two legs and the motors (auto: the certified ground with "
+    "the largest ee DoF; none: the architecture only).",
 )
 @click.option("--title", default=None, help="Picture title (default: the id and the notation).")
+@options.motors_option
 @seed_option
 @common
-def draw_cmd(ident: str, out: str, ground_text: str | None, title: str | None, seed: int) -> None:
+def draw_cmd(
+    ident: str,
+    out: str,
+    ground_text: str | None,
+    title: str | None,
+    motors: tuple[int, ...] | None,
+    seed: int,
+) -> None:
     """Draw an architecture: the loop as a ring of joints, each block boxed and marked.
 
     Overline for parallel axes, parentheses for axes through one point, ⊥ for skew-perpendicular,
     braces for Bennett-type blocks; joint numbers, the end-effector link, and the ground link with
-    the two legs and their motor joints. Needs matplotlib (the 'plot' extra).
+    the two legs and the M motor joints (those export --to mjcf drives). Needs matplotlib (the
+    'plot' extra).
     """
     _suffix(out, PICTURE_SUFFIXES, "picture")
     _need_plot("draw")
@@ -217,10 +232,12 @@ def draw_cmd(ident: str, out: str, ground_text: str | None, title: str | None, s
         raise click.UsageError(_LOOP_ONLY.format(command="draw"))
     subject = _loop_only(_resolve(ident, seed), "draw")
     choice = _draw_ground(ground_text)
+    if choice == "none" and motors is not None:
+        raise click.UsageError("--motors needs a ground link (not --ground none)")
     g = None if choice == "none" else subject.pick_ground(choice if isinstance(choice, int) else None)
     from overcon_cli.output.draw import draw_subject
 
-    _saving(out, draw_subject, subject, out, g, title)
+    _saving(out, draw_subject, subject, out, g, title, motors)
     st.info(f"wrote {out}: {subject.id}" + (f", ground link {g}" if g is not None else ""))
 
 
@@ -245,6 +262,7 @@ def draw_cmd(ident: str, out: str, ground_text: str | None, title: str | None, s
 )
 @click.option("--autoplay", is_flag=True, help="An .html animation starts playing when it is opened.")
 @ground_option
+@options.motors_option
 @seed_option
 @common
 def animate_cmd(
@@ -255,14 +273,15 @@ def animate_cmd(
     still: str | None,
     autoplay: bool,
     ground: int | None,
+    motors: tuple[int, ...] | None,
     seed: int,
 ) -> None:
     """Animate a bonding (its certified witness geometry) or an RRRS linkage along its motion.
 
-    A bonding moves from its witness configuration along the certified motion (the first motor
-    turning, the second held) until a joint has turned 1 rad, and back; an RRRS linkage turns
-    through its range of alpha13. Axes are lines, links segments, the end effector orange, the
-    ground dark. Needs matplotlib and pillow (the 'plot' extra).
+    A bonding moves from its witness configuration as motor1 turns through its range with the
+    other motors held (the motors export --to mjcf drives, marked red), out and back both ways;
+    an RRRS linkage turns through its range of alpha13. Axes are lines, links segments, the end
+    effector orange, the ground dark. Needs matplotlib and pillow (the 'plot' extra).
     """
     suffix = _suffix(out, ANIMATION_SUFFIXES, "animation")
     if still is not None:
@@ -283,7 +302,16 @@ def animate_cmd(
     from overcon_cli.output.animate import animate_subject
 
     count = _saving(
-        out, animate_subject, subject, out, frames, ground=g, fps=fps, still=still, autoplay=autoplay
+        out,
+        animate_subject,
+        subject,
+        out,
+        frames,
+        ground=g,
+        fps=fps,
+        still=still,
+        autoplay=autoplay,
+        motors=motors,
     )
     st.info(f"wrote {out}: {count} frames of {subject.id}")
 

@@ -30,6 +30,7 @@ __all__ = [
     "jobs_option",
     "mobilities",
     "mobility_option",
+    "motors_option",
     "output_file",
     "seed_option",
 ]
@@ -212,6 +213,27 @@ def seed_option(help_text: str = "Seed of the witness geometry of a bonding.") -
     return click.option(
         "--seed", type=click.IntRange(0, 2**32 - 1), default=0, show_default=True, help=help_text
     )
+
+
+def _motors(_: click.Context, __: click.Parameter, value: str | None) -> tuple[int, ...] | None:
+    if value is None:
+        return None
+    parts = [x.strip() for x in value.split(",")]
+    try:
+        joints = tuple(int(x) for x in parts)
+    except ValueError:
+        raise click.BadParameter(f"{value!r}: must be comma-separated joint numbers, e.g. 6,7,9,2") from None
+    return joints
+
+
+motors_option = click.option(
+    "--motors",
+    callback=_motors,
+    default=None,
+    metavar="J,J,...",
+    help="The M motor joints, motor1 first (default: the recommended set of the ground choice); "
+    "refused unless holding them leaves the loop rigid.",
+)
 
 
 def output_file(help_text: str, allow_dash: bool = False) -> Callable[[F], F]:

@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from overcon_cli.design.actuation import Actuation, ActuationAnalysis, PathPoint, analyse
 from overcon_cli.design.enumeration import NO_RELATION, Bonding
 from overcon_cli.kinematics.certify import (
     Certificate,
@@ -87,12 +88,18 @@ class GroundChoice:
         Whether each leg's screws are dependent (the leg has a self-motion).
     ee_dof : int
         Degrees of freedom of the end effector relative to the ground link.
+    actuation : Actuation or None
+        The recommended motors (:mod:`overcon_cli.design.actuation`).
+    ee_singular_at : tuple of PathPoint
+        Points of the certified paths where the ee DoF is below its value at the witness.
     """
 
     ground: int
     legs: tuple[tuple[int, ...], tuple[int, ...]]
     redundant: tuple[bool, bool]
     ee_dof: int
+    actuation: Actuation | None = None
+    ee_singular_at: tuple[PathPoint, ...] = ()
 
     def to_record(self) -> dict[str, Any]:
         """Plain-data form.
@@ -100,13 +107,16 @@ class GroundChoice:
         Returns
         -------
         dict
-            ``ground_link``, ``legs``, ``leg_redundant`` and ``ee_dof``.
+            ``ground_link``, ``legs``, ``leg_redundant``, ``ee_dof``, ``actuation`` and
+            ``ee_singular_at``.
         """
         return {
             "ground_link": self.ground,
             "legs": [list(leg) for leg in self.legs],
             "leg_redundant": list(self.redundant),
             "ee_dof": self.ee_dof,
+            "actuation": self.actuation.to_record() if self.actuation is not None else None,
+            "ee_singular_at": [p.to_record() for p in self.ee_singular_at],
         }
 
     @classmethod
@@ -130,11 +140,14 @@ class GroundChoice:
         True
         """
         lg = d["legs"]
+        act = d.get("actuation")
         return cls(
             int(d["ground_link"]),
             (tuple(lg[0]), tuple(lg[1])),
             (bool(d["leg_redundant"][0]), bool(d["leg_redundant"][1])),
             int(d["ee_dof"]),
+            Actuation.from_record(act) if act is not None else None,
+            tuple(PathPoint.from_record(p) for p in d.get("ee_singular_at", ())),
         )
 
     def describe(self) -> str:
@@ -181,6 +194,9 @@ class Certification:
         One per ground link up to the loop's symmetries (empty when not certified).
     seed, trials : int
         Seed and number of the random geometries.
+    actuation : ActuationAnalysis or None
+        Every admissible actuation set along the certified paths, for any ground link; only on
+        a certification computed in this process (not in the record, not cached).
     """
 
     bonding: str
@@ -193,6 +209,7 @@ class Certification:
     ground_choices: tuple[GroundChoice, ...] = field(repr=False)
     seed: int
     trials: int
+    actuation: ActuationAnalysis | None = field(default=None, repr=False, compare=False, hash=False)
 
     def to_record(self) -> dict[str, Any]:
         """Plain-data form (the ``verify`` schema; ``enumerate`` uses a subset).
@@ -268,6 +285,15 @@ class Shape:
     dirs: Array
     certificate: Certificate
     configs: list[Sequence[float]]
+    actuation: ActuationAnalysis | None = None
+
+    def actuation_analysis(self, mobility: int) -> ActuationAnalysis:
+        """The actuation sets along the certificate's paths (computed once per shape)."""
+        if self.actuation is None:
+            paths = [p.trace for p in self.certificate.paths]
+            n = len(self.points)
+            self.actuation = analyse(self.points, self.dirs, paths, mobility, n - mobility)
+        return self.actuation
 
 
 def _shape_key(loop: Loop) -> str:
@@ -306,7 +332,7 @@ def _uncovered_reason(loop: Loop, expected: int, cert: Certificate | None) -> st
     )
 
 
-def _grounds(loop: Loop, shape: Shape) -> tuple[GroundChoice, ...]:
+def _grounds(loop: Loop, shape: Shape, act: ActuationAnalysis | None) -> tuple[GroundChoice, ...]:
     if loop.ee_link is None:
         return ()
     ee = loop.ee_link
@@ -323,7 +349,9 @@ def _grounds(loop: Loop, shape: Shape) -> tuple[GroundChoice, ...]:
             screw_rank(shape.points[[j - 1 for j in leg]], shape.dirs[[j - 1 for j in leg]]) < len(leg)
             for leg in lg
         )
-        out.append(GroundChoice(g, lg, (red[0], red[1]), per[g]))
+        rec = act.recommend(g) if act is not None and act.sets else None
+        drops = act.ee_drops(ee, g) if act is not None else ()
+        out.append(GroundChoice(g, lg, (red[0], red[1]), per[g], rec, drops))
     return tuple(out)
 
 
@@ -388,11 +416,12 @@ def certify_loop(
     cert = shape.certificate
     certified = covered and cert.certified
     reason = "" if certified else cert.reason if covered else _uncovered_reason(loop, expected, cert)
-    grounds = _grounds(loop, shape) if certified else ()
+    act = shape.actuation_analysis(expected) if certified and expected >= 1 else None
+    grounds = _grounds(loop, shape, act) if certified else ()
     best = max((g.ee_dof for g in grounds), default=None)
     witness = to_witness(shape.points, shape.dirs, loop.ee_link)
     return Certification(
-        ident, relation, certified, reason, cert.to_record(), witness, best, grounds, seed, trials
+        ident, relation, certified, reason, cert.to_record(), witness, best, grounds, seed, trials, act
     )
 
 

@@ -34,7 +34,9 @@ ENGINE_SOURCES: tuple[str, ...] = (
     "kinematics/continuation.py",
     "kinematics/motion.py",
     "kinematics/certify.py",
+    "kinematics/passive.py",
     "design/enumeration.py",
+    "design/actuation.py",
     "design/certification.py",
 )
 

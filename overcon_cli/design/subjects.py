@@ -27,30 +27,36 @@ to hinge 1) is the ground.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from overcon_cli.design.certification import Certification, GroundChoice, certify_bonding
+from overcon_cli.design.actuation import motor_ranges
+from overcon_cli.design.certification import Certification, GroundChoice, certify_bonding, certify_loop
 from overcon_cli.design.lookup import find
 from overcon_cli.design.verification import select_jobs
 from overcon_cli.kinematics.certify import from_witness
-from overcon_cli.kinematics.motion import axes_at, loop_motion, there_and_back
+from overcon_cli.kinematics.motion import REACH_RAD, axes_at, there_and_back
 from overcon_cli.kinematics.rrrs import solve
 from overcon_cli.kinematics.rrrs.chain import closure_residual, hinge_axes
 from overcon_cli.kinematics.rrrs.walk import walk
 from overcon_cli.kinematics.se3 import Array
 from overcon_cli.kinematics.se3 import legs as loop_legs
+from overcon_cli.kinematics.strokes import Stroke, stroke
 from overcon_cli.model.chain import loop_graph, rrrs_graph
 from overcon_cli.model.conditions import loop_conditions
 from overcon_cli.model.errors import DomainError, NotConstructible, one_line
 from overcon_cli.model.notation import loop_notation
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
     import networkx as nx
 
     from overcon_cli.data.catalog import Catalog
+    from overcon_cli.design.actuation import Actuation, ActuationAnalysis
     from overcon_cli.kinematics.rrrs import Closure, RRRSParams
     from overcon_cli.model.loop import Loop
 
@@ -178,10 +184,81 @@ class LoopSubject:
         """The joints of the two legs from the ee link to the ground link (None without ee)."""
         return None if self.ee_link is None else loop_legs(self.n, self.ee_link, ground)
 
-    @staticmethod
-    def motors(n: int, ground: int) -> tuple[int, int]:
-        """The two joints of the ground link, each leg's first joint from the ground."""
-        return (ground % n + 1, ground)
+    def actuation(self, ground: int, motors: Sequence[int] | None = None) -> Actuation:
+        """The motors driving the loop grounded at ``ground`` and what the certified motion says
+        about them: the recommended set (:mod:`overcon_cli.design.actuation`), or ``motors``
+        (in their order, ``motor1`` first) when they are an admissible set.
+
+        Raises
+        ------
+        NotConstructible
+            For a loop without certified geometry.
+        DomainError
+            For ``motors`` that are not M distinct joints of the loop, or not admissible.
+        """
+        self.geometry()  # certified geometry, else NotConstructible
+        listed = next((g for g in self.certification.ground_choices if g.ground == ground), None)
+        if motors is None and listed is not None and listed.actuation is not None:
+            return listed.actuation  # as certified (and cached)
+        an = self.actuation_analysis
+        if motors is None:
+            return an.recommend(ground)
+        self.check_motors(motors)
+        if an.find(motors) is None:
+            raise DomainError(
+                f"--motors {','.join(map(str, motors))}: not an admissible actuation set of {self.id}: "
+                f"holding them leaves the passive screw matrix of rank {an.passive_rank(motors)} "
+                f"< {self.n - self.mobility} at the witness, so the loop still moves "
+                f"({len(an.sets)} sets of {self.mobility} joints are admissible)"
+            )
+        return an.actuation(motors, ground)
+
+    @cached_property
+    def actuation_analysis(self) -> ActuationAnalysis:
+        """Every admissible actuation set along the certified paths: the certification's own, or
+        (for a certification read from the cache, which keeps only its records) the same
+        certification run again -- it is seeded, so it gives the same witness and paths."""
+        if self.certification.actuation is not None:
+            return self.certification.actuation
+        again = certify_loop(
+            self.id,
+            self.loop,
+            self.mobility,
+            self.seed,
+            self.certification.trials,
+            structure=self.kind == "group",
+        )
+        if again.actuation is None or again.witness != self.certification.witness:
+            raise NotConstructible(f"{self.id}: the certification does not reproduce its witness")
+        return again.actuation
+
+    def check_motors(self, motors: Sequence[int]) -> None:
+        """A DomainError unless ``motors`` are M distinct joints of the loop."""
+        text = ",".join(map(str, motors))
+        if len(set(motors)) != len(motors) or any(not 1 <= j <= self.n for j in motors):
+            raise DomainError(f"--motors {text}: must be distinct joints of 1..{self.n}")
+        if len(motors) != self.mobility:
+            raise DomainError(
+                f"--motors {text}: {self.id} has mobility {self.mobility}, so it takes "
+                f"{self.mobility} motors, not {len(motors)}"
+            )
+
+    def motors(self, ground: int, motors: Sequence[int] | None = None) -> tuple[int, ...]:
+        """The motor joints for ``ground`` (:meth:`actuation`), ``motor1`` first."""
+        return self.actuation(ground, motors).motors
+
+    def strokes(self, motors: Sequence[int], reach: float = REACH_RAD) -> tuple[tuple[Stroke, Stroke], ...]:
+        """Per motor, how far it turns each way from the witness (up to ``reach``) with the
+        other motors held (:func:`~overcon_cli.kinematics.strokes.stroke`)."""
+        pts, dirs = self.geometry()
+        rank = self.n - self.mobility
+        return tuple(
+            (
+                stroke(pts, dirs, m, [j for j in motors if j != m], -reach, rank),
+                stroke(pts, dirs, m, [j for j in motors if j != m], reach, rank),
+            )
+            for m in motors
+        )
 
     def geometry(self) -> tuple[Array, Array]:
         """Points and unit directions of the certified witness axes.
@@ -201,21 +278,45 @@ class LoopSubject:
             raise NotConstructible(f"{self.id}: no certified geometry ({one_line(c.reason, 200)})")
         return from_witness(c.witness)
 
-    def configurations(self, frames: int, ground: int | None = None) -> list[Array]:
-        """Closed joint angles (from the witness) for ``frames`` frames: out along the motion and back."""
-        pts, dirs = self.geometry()
-        g = ground if ground is not None else self.default_ground()
-        motors = self.motors(self.n, g) if g is not None else None
-        path = loop_motion(pts, dirs, max(2, frames), motors)
-        if len(path) < 2:
-            raise DomainError(f"{self.id}: the motion could not be followed from the witness")
-        return [path[i] for i in there_and_back(max(2, frames), len(path))]
+    def motor_ranges(self, motors: Sequence[int]) -> tuple[tuple[float, float], ...]:
+        """Per motor, the range (rad) it is driven through from the witness with the others held
+        (:func:`~overcon_cli.design.actuation.motor_ranges` of :meth:`strokes`)."""
+        return motor_ranges(self.strokes(motors))
 
-    def frames(self, frames: int, ground: int | None = None) -> list[tuple[Array, Array]]:
+    def drive_ground(self, ground: int | None) -> int:
+        """The ground a model of the loop uses: ``ground``, else the default, else link n."""
+        return ground if ground is not None else self.default_ground() or self.n
+
+    def configurations(
+        self, frames: int, ground: int | None = None, motors: Sequence[int] | None = None
+    ) -> list[Array]:
+        """Closed joint angles (from the witness) for ``frames`` frames: ``motor1`` turned out to
+        the end of its range, back through the witness to the other end and back, the other
+        motors held (:meth:`strokes`).
+
+        Raises
+        ------
+        DomainError
+            When ``motor1`` cannot move the loop from the witness.
+        """
+        chosen = self.motors(self.drive_ground(ground), motors)
+        pts, dirs = self.geometry()
+        rank = self.n - self.mobility
+        out = list(stroke(pts, dirs, chosen[0], chosen[1:], REACH_RAD, rank).path)
+        back = list(stroke(pts, dirs, chosen[0], chosen[1:], -REACH_RAD, rank).path)
+        path = out + out[-2::-1] + back[1:] + back[-2::-1]
+        if len(out) + len(back) < 3:
+            raise DomainError(f"{self.id}: motor {chosen[0]} cannot move the loop from the witness")
+        k = max(2, frames)
+        return [np.asarray(path[round(i * (len(path) - 1) / k)], dtype=float) for i in range(k)]
+
+    def frames(
+        self, frames: int, ground: int | None = None, motors: Sequence[int] | None = None
+    ) -> list[tuple[Array, Array]]:
         """The axes (points, directions) at :meth:`configurations`, in the ground link's frame."""
         pts, dirs = self.geometry()
-        g = ground if ground is not None else self.default_ground()
-        return [axes_at(pts, dirs, th, g) for th in self.configurations(frames, g)]
+        g = self.drive_ground(ground)
+        return [axes_at(pts, dirs, th, g) for th in self.configurations(frames, g, motors)]
 
 
 # ----------------------------------------------------------------------------- RRRS

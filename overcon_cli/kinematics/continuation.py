@@ -109,6 +109,9 @@ class PathReport:
     bounded : bool
         The path ran ``arc_target`` of closed, constant-rank motion without any joint reaching
         the target turn (a bounded motion).
+    trace : tuple of tuple of float
+        Every accepted (closed) configuration in order, from the first step on (the start is
+        not repeated).
     """
 
     turn: float
@@ -120,6 +123,7 @@ class PathReport:
     stop: str
     samples: tuple[tuple[float, ...], ...] = field(default=(), repr=False)
     bounded: bool = False
+    trace: tuple[tuple[float, ...], ...] = field(default=(), repr=False)
 
     @property
     def ok(self) -> bool:
@@ -194,12 +198,11 @@ def follow_path(
     c = control or StepControl()
     n = len(th0)
     th, t, h = th0.copy(), unit(tangent), c.h0
-    moved, arc, max_res = np.zeros(n), 0.0, 0.0
-    accepted = rejected = 0
+    moved, arc, max_res, accepted, rejected = np.zeros(n), 0.0, 0.0, 0, 0
     samples: list[tuple[float, ...]] = []
+    trace: list[tuple[float, ...]] = []
 
     def report(closed: bool, stop: str, bounded: bool = False) -> PathReport:
-        end = tuple(float(x) for x in th)
         return PathReport(
             float(moved.max()),
             closed,
@@ -208,8 +211,9 @@ def follow_path(
             max_res,
             tuple(float(x) for x in moved),
             stop,
-            (*samples, end),
+            (*samples, tuple(float(x) for x in th)),
             bounded,
+            tuple(trace),
         )
 
     while float(moved.max()) < c.target_rad:
@@ -237,6 +241,7 @@ def follow_path(
         accepted += 1
         arc += float(np.linalg.norm(new - th))
         th, t = new, unit(t_new)
+        trace.append(tuple(float(x) for x in th))
         max_res = max(max_res, res)
         moved = np.maximum(moved, np.abs(th - th0))
         if not samples and moved.max() >= 0.5 * c.target_rad:

@@ -16,9 +16,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from overcon_cli.kinematics.se3 import Array, cross
+from overcon_cli.kinematics.se3 import Array, cross, model_size, unit
 
-__all__ = ["RANK_TOL", "closure_and_jacobian", "rank_and_kernel", "screw_rank", "twists"]
+__all__ = [
+    "RANK_TOL",
+    "axes_centre",
+    "centred",
+    "closure_and_jacobian",
+    "rank_and_kernel",
+    "scaled_twists",
+    "screw_rank",
+    "twists",
+]
 
 RANK_TOL = 1e-8
 
@@ -150,3 +159,53 @@ def closure_and_jacobian(xis: Array, th: Array) -> tuple[Array, Array]:
     vee = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / 2
     rot = vee * (ang / np.sin(ang)) if ang > 1e-9 else vee
     return np.concatenate([rot, p]), J
+
+
+# ----------------------------------------------------------------------------- scale-free screws
+
+
+def scaled_twists(points: Array, dirs: Array) -> Array:
+    """Joint twists with lengths in units of the loop's size (its largest point distance),
+    about the centroid of its points: singular values of such screws do not depend on units.
+
+    Examples
+    --------
+    >>> xis = scaled_twists(np.array([[0.0, 0, 0], [4, 0, 0]]), np.array([[0.0, 0, 1], [0, 0, 1]]))
+    >>> (xis[:, 3:] + 0.0).tolist()
+    [[0.0, 0.5, 0.0], [0.0, -0.5, 0.0]]
+    """
+    p = np.asarray(points, dtype=float)
+    return twists((p - p.mean(axis=0)) / model_size(p), unit(np.asarray(dirs, dtype=float)))
+
+
+def axes_centre(J: Array) -> Array:
+    """The point nearest to all the axes of the unit twists ``J`` (columns ``(w, p x w)``), in
+    the least-squares sense. It moves with the loop, so twists measured about it do not depend
+    on which link is the ground.
+
+    Examples
+    --------
+    >>> J = np.array([[0, 0, 1, 0, -1, 0], [1, 0, 0, 0, 0, -1.0]]).T   # z through (1,0,0), x through (0,1,0)
+    >>> axes_centre(J).round(12).tolist()
+    [1.0, 0.5, 0.0]
+    """
+    w, m = J[:3].T, J[3:].T
+    p = cross(w, m)  # the point of each axis nearest the origin
+    proj = np.eye(3)[None] - w[:, :, None] * w[:, None, :]
+    out: Array = np.linalg.lstsq(proj.sum(axis=0), np.einsum("kij,kj->i", proj, p), rcond=None)[0]
+    return out
+
+
+def centred(J: Array) -> Array:
+    """The twists ``J`` (columns) taken about :func:`axes_centre` instead of the origin.
+
+    Examples
+    --------
+    >>> J = np.array([[0, 0, 1, 0, -1, 0], [1, 0, 0, 0, 0, -1.0]]).T
+    >>> (centred(J)[3:].T.round(12) + 0.0).tolist()
+    [[-0.5, 0.0, 0.0], [0.0, 0.0, -0.5]]
+    """
+    c = axes_centre(J)
+    out: Array = J.copy()
+    out[3:] = J[3:] - cross(np.broadcast_to(c, (J.shape[1], 3)), J[:3].T).T
+    return out

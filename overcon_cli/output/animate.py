@@ -28,6 +28,7 @@ import numpy as np
 from matplotlib import animation
 from numpy.typing import ArrayLike, NDArray
 
+from overcon_cli.model.errors import DomainError
 from overcon_cli.model.loop import link_joints
 from overcon_cli.model.text import plot_text
 from overcon_cli.output.loop_view import (
@@ -403,13 +404,16 @@ def animate_subject(
     fps: int = 15,
     still: str | Path | None = None,
     autoplay: bool = False,
+    motors: Sequence[int] | None = None,
 ) -> int:
     """Animate a resolved subject (:func:`overcon_cli.design.subjects.resolve`) along its motion.
 
-    A loop moves from its certified witness along the certified motion, seen from ``ground``
-    (already checked; None for the default); an RRRS linkage turns through its range of alpha13.
-    ``still`` also writes the first frame (the configuration the MJCF export uses); ``autoplay``
-    starts an ``.html`` animation when it is opened.
+    A loop moves from its certified witness as ``motor1`` turns through its range with the
+    other motors held (:meth:`~overcon_cli.design.subjects.LoopSubject.configurations`; the
+    recommended motors, or ``motors``), seen from ``ground`` (already checked; None for the
+    default), its motors marked; an RRRS linkage turns through its range of alpha13. ``still``
+    also writes the first frame (the configuration the MJCF export uses); ``autoplay`` starts
+    an ``.html`` animation when it is opened.
 
     Returns
     -------
@@ -419,12 +423,18 @@ def animate_subject(
     from overcon_cli.design.subjects import LoopSubject
 
     if isinstance(subject, LoopSubject):
-        fr = subject.frames(frames, ground)
-        head = f"{subject.id}: certified motion" + (f", ground link {ground}" if ground is not None else "")
+        g = subject.drive_ground(ground)
+        chosen = subject.motors(g, motors)
+        fr = subject.frames(frames, g, chosen)
+        head = f"{subject.id}: motor1 (joint {chosen[0]}) turning, ground link {g}"
         if still is not None:
-            draw_frame(fr, subject.ee_link, still, 0, head, ground_link=ground)
-        animate_loop(fr, subject.ee_link, path, head, ground_link=ground, fps=fps, autoplay=autoplay)
+            draw_frame(fr, subject.ee_link, still, 0, head, ground_link=g, motors=chosen)
+        animate_loop(
+            fr, subject.ee_link, path, head, ground_link=g, motors=chosen, fps=fps, autoplay=autoplay
+        )
         return len(fr)
+    if motors is not None and tuple(motors) != (1,):
+        raise DomainError("--motors: an RRRS linkage has one motor, on hinge 1")
     rf = subject.frames(frames)
     animate_rrrs(
         rf, path, f"RRRS {subject.id}: {subject.closure.verdict}", fps=fps, still=still, autoplay=autoplay

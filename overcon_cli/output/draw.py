@@ -385,12 +385,18 @@ def draw_architecture(
 
 
 def draw_subject(
-    subject: LoopSubject, path: str | Path, ground: int | None, title: str | None = None
+    subject: LoopSubject,
+    path: str | Path,
+    ground: int | None,
+    title: str | None = None,
+    motors: Sequence[int] | None = None,
 ) -> Path:
     """Draw a resolved bonding, group or example, grounded at ``ground`` (checked; None: none).
 
-    The middle says the end effector's DoF at that ground (of M), or that the loop is a
-    structural group or not certified; the title defaults to the id and the notation.
+    With a ground link the motors are marked: the recommended set of a certified loop (or
+    ``motors``, when admissible), the ones ``export --to mjcf`` drives. The middle says the end
+    effector's DoF at that ground (of M), or that the loop is a structural group or not
+    certified; the title defaults to the id and the notation.
     """
     notes = []
     gc = subject.ground_choice(ground) if ground is not None else None
@@ -405,6 +411,16 @@ def draw_subject(
         head = mathtext_text(title)
     else:
         head = f"{mathtext_text(subject.id)}:   " + notation_text(blocks, subject.ee_link)
+    chosen: Sequence[int] = ()
+    if ground is not None and (motors is not None or (subject.certified and subject.mobility >= 1)):
+        chosen = subject.motors(ground, motors)
     return draw_architecture(
-        blocks, subject.ee_link, path, ground_link=ground, title=head, mobility=subject.mobility, notes=notes
+        blocks,
+        subject.ee_link,
+        path,
+        ground_link=ground,
+        motors=chosen,
+        title=head,
+        mobility=subject.mobility,
+        notes=notes,
     )

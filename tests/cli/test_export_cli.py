@@ -75,15 +75,21 @@ def test_export_to_stdout_and_rrrs_graph(runner, params) -> None:
     assert sorted(e["kind"] for e in doc["edges"]) == ["R", "R", "R", "SPH"]
 
 
-def test_export_mjcf_needs_no_mujoco(runner, tmp_path: Path, monkeypatch, params) -> None:
+def test_export_mjcf_needs_no_mujoco(cat, runner, tmp_path: Path, monkeypatch, params) -> None:
     monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco would fail
     out = tmp_path / "model.xml"
     res = runner.invoke(cli, ["export", ID, "--to", "mjcf", "-o", str(out)])
     _ok(res)
-    assert "ground link 6" in res.stderr and "joints 7 and 6" in res.stderr
+    motors = resolve(cat, ID).motors(6)  # the recommended set of the default ground choice
+    assert len(motors) == 4 and 6 in motors  # M = 4 motors, base-mounted first
+    assert (
+        "ground link 6" in res.stderr
+        and f"joints {', '.join(map(str, motors[:3]))} and {motors[3]}" in res.stderr
+    )
     root = ET.parse(out).getroot()
     assert root.tag == "mujoco" and root.get("model") == ID
-    assert [a.get("joint") for a in root.find("actuator")] == ["j7", "j6"]
+    assert [a.get("joint") for a in root.find("actuator")] == [f"j{j}" for j in motors]
+    assert [x.get("joint") for x in root.find("sensor")] == [f"j{j}" for j in motors]
     res = runner.invoke(cli, ["export", params["rigid"], "-o", str(tmp_path / "rigid.xml")])
     _ok(res)
     assert "motor on joint 1" in res.stderr
@@ -91,7 +97,7 @@ def test_export_mjcf_needs_no_mujoco(runner, tmp_path: Path, monkeypatch, params
 
 def test_exported_files_load_in_mujoco(runner, tmp_path: Path, params) -> None:
     mujoco = pytest.importorskip("mujoco")
-    for target, extra, nu in ((ID, ["--ground", "3"], 2), ("ex-9.1", [], 2), (params["mobile"], [], 1)):
+    for target, extra, nu in ((ID, ["--ground", "3"], 4), ("ex-9.1", [], 2), (params["mobile"], [], 1)):
         out = tmp_path / "m.xml"
         _ok(runner.invoke(cli, ["export", target, "-o", str(out), *extra]))
         m = mujoco.MjModel.from_xml_path(str(out))
@@ -135,13 +141,19 @@ def test_animate_bonding_and_rrrs(runner, tmp_path: Path, params) -> None:
     assert text.count("data:image/png;base64") == 3 and "http" not in text
 
 
-def test_frames_follow_the_certified_motion(cat, params) -> None:
+def test_frames_follow_motor1_through_its_range_with_the_other_motors_held(cat, params) -> None:
     from overcon_cli.kinematics.screws import closure_and_jacobian, twists
 
     s = resolve(cat, ID)
     pts, dirs = s.geometry()
-    configs = s.configurations(40)
-    assert len(configs) == 40 and np.abs(configs[20]).max() >= 1.0 - 1e-9  # out to 1 rad and back
+    motors = s.motors(6)
+    configs = np.array(s.configurations(40))
+    (lo, hi), *_ = s.motor_ranges(motors)
+    assert len(configs) == 40 and lo == -1.0 and hi == 1.0  # motor1 turns 1 rad each way here
+    assert (
+        abs(configs[:, motors[0] - 1].max() - hi) < 0.05 and abs(configs[:, motors[0] - 1].min() - lo) < 0.05
+    )
+    assert np.abs(configs[:, [j - 1 for j in motors[1:]]]).max() < 1e-9  # the other motors held
     xis = twists(pts, dirs)
     assert max(np.linalg.norm(closure_and_jacobian(xis, th)[0]) for th in configs) < 1e-9
     frames = s.frames(40)
@@ -183,6 +195,16 @@ def _errors(params: dict[str, str], tmp: Path) -> list[tuple[list[str], str]]:
         (["animate", "sg-1", "-o", str(tmp / "a.gif")], "mobility 0"),
         (["animate", ID, "-o", str(tmp / "a.avi")], "unsupported animation format"),
         (["animate", ID, "-o", str(tmp / "a.gif"), "--frames", "1"], "'--frames'"),
+        (["export", ID, "-o", x, "--motors", "1,2,3,4"], "not an admissible actuation set"),
+        (["export", ID, "-o", x, "--motors", "1,2,3"], "takes 4 motors, not 3"),
+        (["export", ID, "-o", x, "--motors", "1,1,2,3"], "distinct joints of 1..9"),
+        (["export", ID, "-o", x, "--motors", "1,2,3,10"], "distinct joints of 1..9"),
+        (["export", ID, "-o", x, "--motors", "a,b"], "comma-separated joint numbers"),
+        (["export", ID, "-o", str(tmp / "g.json"), "--motors", "6,7,9,2"], "--motors is for --to mjcf"),
+        (["export", params["mobile"], "-o", x, "--motors", "2"], "one motor, on hinge 1"),
+        (["draw", ID, "-o", str(tmp / "a.png"), "--ground", "none", "--motors", "6,7,9,2"], "needs a ground"),
+        (["draw", ID, "-o", str(tmp / "a.png"), "--motors", "1,2,3,4"], "not an admissible"),
+        (["animate", ID, "-o", str(tmp / "a.gif"), "--motors", "1,2,3,4"], "not an admissible"),
     ]
 
 
@@ -190,6 +212,30 @@ def test_bad_input_is_one_line_and_exit_2(runner, tmp_path: Path, params) -> Non
     for args, needle in _errors(params, tmp_path):
         _one_line_error(runner.invoke(cli, args), needle)
     assert not (tmp_path / "x.xml").exists()
+
+
+def test_chosen_motors_are_driven_in_their_order(cat, runner, tmp_path: Path) -> None:
+    out = tmp_path / "m.xml"
+    res = runner.invoke(cli, ["export", ID, "-o", str(out), "--motors", "6,7,9,2"])
+    _ok(res)
+    assert "motors on joints 6, 7, 9 and 2" in res.stderr
+    root = ET.parse(out).getroot()
+    assert [a.get("joint") for a in root.find("actuator")] == ["j6", "j7", "j9", "j2"]
+
+
+def test_actuation_is_in_the_json_of_show_and_enumerate(runner) -> None:
+    res = runner.invoke(cli, ["show", ID, "--format", "json"])
+    _ok(res)
+    grounds = json.loads(res.stdout)["certification"]["ground_choices"]
+    res = runner.invoke(cli, ["enumerate", "--ground", "--id", ID, "--format", "json"])
+    _ok(res)
+    (item,) = json.loads(res.stdout)["bondings"]
+    assert item["ground_choices"] == grounds
+    for g in grounds:
+        a = g["actuation"]
+        assert set(a) == {"motors", "min_sigma", "singular_at", "admissible_sets", "base_mounted"}
+        assert len(a["motors"]) == 4 and a["admissible_sets"] == 100 and a["min_sigma"] > 0
+        assert g["ee_singular_at"] == []
 
 
 def test_mp4_without_ffmpeg(runner, tmp_path: Path) -> None:

@@ -74,6 +74,11 @@ def rrrs_as_loop(hp: FArray, hd: FArray, c: FArray) -> tuple[FArray, FArray]:
 # --------------------------------------------------------------------------- product of exponentials
 
 
+def _cross(a: FArray, b: FArray) -> FArray:
+    """a x b of two 3-vectors (explicit components: np.cross is slow on single vectors)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 def _exp(w: FArray, p: FArray, th: float) -> FArray:
     """Rigid motion of angle th about the line through p with unit direction w."""
     W = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
@@ -91,7 +96,7 @@ def closure(pts: FArray, dirs: FArray, th: FArray) -> tuple[FArray, FArray]:
     for i in range(n):
         w = T[:3, :3] @ dirs[i]
         q = T[:3, :3] @ pts[i] + T[:3, 3]
-        J[:3, i], J[3:, i] = w, np.cross(q, w)
+        J[:3, i], J[3:, i] = w, _cross(q, w)
         T = T @ _exp(dirs[i], pts[i], th[i])
     R = T[:3, :3]
     err = np.concatenate(

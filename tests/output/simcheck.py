@@ -35,9 +35,11 @@ class DriveResult:
 
 
 def smooth_profile(
-    amplitude: float = 1.0, ramp: float = 2.0, hold: float = 0.5
+    amplitude: float = 1.0, ramp: float = 2.0, hold: float = 0.5, low: float | None = None
 ) -> tuple[FArray, FArray, list[float]]:
-    """Breakpoints of the target 0 -> +a -> -a -> 0 (cosine ramps, holds between)."""
+    """Breakpoints of the target 0 -> +a -> low -> 0 (cosine ramps, holds between; low = -a
+    unless given)."""
+    low = -amplitude if low is None else low
     knots_t = [
         0.0,
         ramp,
@@ -47,7 +49,7 @@ def smooth_profile(
         4 * ramp + 2 * hold,
         4 * ramp + 3 * hold,
     ]
-    knots_q = [0.0, amplitude, amplitude, -amplitude, -amplitude, 0.0, 0.0]
+    knots_q = [0.0, amplitude, amplitude, low, low, 0.0, 0.0]
     holds = [ramp + hold, 3 * ramp + 2 * hold, 4 * ramp + 3 * hold]
     return np.array(knots_t), np.array(knots_q), holds
 
@@ -80,68 +82,78 @@ def closure_violation(m: mujoco.MjModel, d: mujoco.MjData) -> float:
     return worst
 
 
-def drive(
-    xml: str, amplitude: float = 1.0, ramp: float = 2.0, hold: float = 0.5, check_every: int = 1
-) -> DriveResult:
-    """Load ``xml``, ramp ``motor1`` through 0 -> +a -> -a -> 0 (other motors at 0), measure.
+def profile(kt: FArray, kq: FArray, times: FArray) -> FArray:
+    """:func:`target` at many times at once."""
+    i = np.clip(np.searchsorted(kt, times, side="right") - 1, 0, len(kt) - 2)
+    s = np.clip((times - kt[i]) / (kt[i + 1] - kt[i]), 0.0, 1.0)
+    s = 0.5 - 0.5 * np.cos(np.pi * s)
+    out: FArray = kq[i] + (kq[i + 1] - kq[i]) * s
+    return out
 
-    The driven joint is read at every step; the closure (site pairs and equality rows) every
-    ``check_every`` steps and at the holds.
+
+def drive(
+    xml: str,
+    amplitude: float = 1.0,
+    ramp: float = 2.0,
+    hold: float = 0.5,
+    check_every: int = 1,
+    motor: int = 0,
+    low: float | None = None,
+) -> DriveResult:
+    """Load ``xml``, ramp actuator ``motor`` (0-based) through 0 -> +a -> low -> 0 (low = -a
+    unless given; the other motors held at 0), measure.
+
+    The whole run is one ``mujoco.rollout`` (no Python per step); the driven joint is read at
+    every step, the closure (site pairs and equality rows) every ``check_every`` steps and at
+    the ends of the holds.
     """
     import mujoco
+    from mujoco import rollout
 
     m = mujoco.MjModel.from_xml_string(xml)
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
     size = float(m.stat.extent)
-    a0 = 0
-    jid = m.actuator_trnid[a0, 0]
+    jid = m.actuator_trnid[motor, 0]
     qadr = m.jnt_qposadr[jid]
-    kt, kq, holds = smooth_profile(amplitude, ramp, hold)
-    t_end = kt[-1]
-    steps = round(t_end / m.opt.timestep)
-    viol = closure_violation(m, d)
-    efc = 0.0
-    track = 0.0
-    qmin = qmax = float(d.qpos[qadr])
-    hold_idx = {round(h / m.opt.timestep) for h in holds}
-    q_holds = []
+    kt, kq, holds = smooth_profile(amplitude, ramp, hold, low)
+    dt = float(m.opt.timestep)
+    steps = round(kt[-1] / dt)
+    ctrl = np.zeros((1, steps, m.nu))
+    times = dt * np.arange(1, steps + 1)
+    ctrl[0, :, motor] = profile(kt, kq, times)
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    start = np.empty((1, mujoco.mj_stateSize(m, spec)))
+    mujoco.mj_getState(m, d, start[0], spec)
+    tic = time.perf_counter()
+    states, _ = rollout.rollout(m, d, start, ctrl)
+    sec = time.perf_counter() - tic
+    states = states[0]
+    qpos = states[:, 1 : 1 + m.nq]  # the full-physics state: time, then qpos, qvel, ...
+    q = qpos[:, qadr]
+    finite = bool(np.all(np.isfinite(qpos)))
+    hold_idx = [round(h / dt) - 1 for h in holds]
+    checked = sorted(set(range(check_every - 1, steps, check_every)) | set(hold_idx))
+    viol, efc = closure_violation(m, d), 0.0
+    for k in checked if finite else []:
+        mujoco.mj_setState(m, d, states[k], spec)
+        mujoco.mj_fwdPosition(m, d)
+        viol = max(viol, closure_violation(m, d))
+        if d.ne:  # equality rows come first in the efc arrays
+            efc = max(efc, float(np.abs(d.efc_pos[: d.ne]).max()))
     hinge_ids = {
         int(m.joint(j).name[1:]): j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE
     }
-    hinge_holds: dict[int, list[float]] = {num: [] for num in hinge_ids}
-    hold_err = 0.0
-    tic = time.perf_counter()
-    for k in range(1, steps + 1):
-        c = target(k * m.opt.timestep, kt, kq)
-        d.ctrl[a0] = c
-        mujoco.mj_step(m, d)
-        q = float(d.qpos[qadr])
-        qmin, qmax = min(qmin, q), max(qmax, q)
-        track = max(track, abs(q - c))
-        if k % check_every == 0 or k in hold_idx:
-            viol = max(viol, closure_violation(m, d))
-            ne = int(d.ne)  # equality rows come first in the efc arrays
-            if ne:
-                efc = max(efc, float(np.abs(d.efc_pos[:ne]).max()))
-        if k in hold_idx:
-            q_holds.append(q)
-            for num, j in hinge_ids.items():
-                hinge_holds[num].append(float(d.qpos[m.jnt_qposadr[j]]))
-            hold_err = max(hold_err, abs(q - c))
-        if not np.all(np.isfinite(d.qpos)):
-            viol = float("inf")
-            break
-    sec = time.perf_counter() - tic
+    c = ctrl[0, :, motor]
     return DriveResult(
         size,
-        viol / size,
+        viol / size if finite else float("inf"),
         efc / size,
-        track,
-        hold_err,
-        (qmin, qmax),
+        float(np.abs(q - c).max()),
+        float(np.abs(q[hold_idx] - c[hold_idx]).max()),
+        (float(q.min()), float(q.max())),
         steps,
         sec,
-        np.array(q_holds),
-        {k: np.array(v) for k, v in hinge_holds.items()},
+        q[hold_idx].copy(),
+        {num: qpos[hold_idx, m.jnt_qposadr[j]].copy() for num, j in hinge_ids.items()},
     )

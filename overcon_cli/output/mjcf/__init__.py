@@ -36,7 +36,15 @@ True
 """
 
 from overcon_cli.kinematics.se3 import model_size
-from overcon_cli.output.mjcf.loops import Export, loop_to_mjcf, rrrs_to_mjcf, ss_loop_example, subject_mjcf
+from overcon_cli.output.mjcf.loops import (
+    Export,
+    loop_to_mjcf,
+    motor_sentence,
+    rrrs_to_mjcf,
+    ss_loop_example,
+    subject_mjcf,
+    witness_motors,
+)
 from overcon_cli.output.mjcf.spec import ModelSpec, SolverSettings
 from overcon_cli.output.sites import joint_sites
 
@@ -47,7 +55,9 @@ __all__ = [
     "joint_sites",
     "loop_to_mjcf",
     "model_size",
+    "motor_sentence",
     "rrrs_to_mjcf",
     "ss_loop_example",
     "subject_mjcf",
+    "witness_motors",
 ]

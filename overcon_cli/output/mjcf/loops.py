@@ -9,21 +9,34 @@ True
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from overcon_cli.design.actuation import analyse, motor_ranges
+from overcon_cli.kinematics.motion import REACH_RAD
+from overcon_cli.kinematics.screws import screw_rank
 from overcon_cli.kinematics.se3 import leg_links, unit
+from overcon_cli.model.errors import DomainError
 from overcon_cli.output.mjcf.spec import Closure, JointKind, ModelSpec, SolverSettings
 from overcon_cli.output.mjcf.xml import mjcf_document
 from overcon_cli.output.sites import joint_sites
 
 if TYPE_CHECKING:
-    from overcon_cli.design.subjects import Subject
+    from overcon_cli.design.subjects import LoopSubject, Subject
 
-__all__ = ["Export", "loop_to_mjcf", "rrrs_to_mjcf", "ss_loop_example", "subject_mjcf"]
+__all__ = [
+    "Export",
+    "loop_to_mjcf",
+    "motor_sentence",
+    "rrrs_to_mjcf",
+    "ss_loop_example",
+    "subject_mjcf",
+    "witness_motors",
+]
 
 FArray = NDArray[np.float64]
 
@@ -68,13 +81,14 @@ def loop_to_mjcf(
     ground_link: int,
     ee_link: int | None,
     name: str,
-    actuated: tuple[int, int] | None = None,
+    actuated: Sequence[int] | None = None,
     *,
     closure: Closure = "connect",
     cut: int | None = None,
     solver: SolverSettings | None = None,
     site_offset: float = 0.3,
     note: str = "",
+    ranges: Sequence[tuple[float, float]] = (),
 ) -> str:
     """MJCF model of a closed single loop of revolute joints driven as a parallel manipulator.
 
@@ -90,9 +104,9 @@ def loop_to_mjcf(
         (the links are then not split into legs).
     name : str
         Model name.
-    actuated : tuple of int, optional
-        The two motor joints; default the first joint of each leg from the ground, i.e. the two
-        joints of the ground link ``(g + 1, g)``.  ``motor1`` drives the first.
+    actuated : sequence of int, optional
+        The motor joints, ``motor1`` first; default :func:`witness_motors`, the recommended set
+        of the loop's mobility measured at this configuration alone.
     closure : {"connect", "weld"}
         Cut a joint and close it with two connects (default), or split a link and weld it.
     cut : int, optional
@@ -104,6 +118,8 @@ def loop_to_mjcf(
         See :func:`joint_sites`.
     note : str
         Added to the comment at the top of the document (where the geometry comes from).
+    ranges : sequence of (float, float)
+        Control range of each motor (rad); default ``(-pi, pi)``.
 
     Returns
     -------
@@ -113,15 +129,12 @@ def loop_to_mjcf(
     Raises
     ------
     ValueError
-        On malformed geometry or link/joint numbers.
+        On malformed geometry, link/joint numbers or ranges.
     """
     p, d = _check_loop(points, dirs)
     n = len(p)
     _check_links(n, ground_link, ee_link)
-    if actuated is None:
-        actuated = (ground_link % n + 1, ground_link)
-    if len(actuated) != 2 or len(set(actuated)) != 2 or not all(1 <= j <= n for j in actuated):
-        raise ValueError(f"actuated must be two distinct joints in 1..{n}, got {actuated}")
+    actuated = _check_motors(n, witness_motors(p, d, ground_link) if actuated is None else actuated, ranges)
     sites = joint_sites(p, d, site_offset)
     legs = leg_links(n, ground_link, ee_link) if ee_link is not None else ((), ())
     hinge: JointKind = "hinge"
@@ -131,15 +144,41 @@ def loop_to_mjcf(
         kinds=(hinge,) * n,
         ground=ground_link,
         ee=ee_link,
-        actuated=tuple(actuated),
+        actuated=actuated,
         cut=cut,
         closure=closure,
         name=name,
         solver=solver or SolverSettings(),
         legs=legs,
         note=note,
+        ranges=tuple((float(lo), float(hi)) for lo, hi in ranges),
     )
     return mjcf_document(spec)
+
+
+def _check_motors(n: int, actuated: Sequence[int], ranges: Sequence[tuple[float, float]]) -> tuple[int, ...]:
+    if not actuated or len(set(actuated)) != len(actuated) or not all(1 <= j <= n for j in actuated):
+        raise ValueError(f"actuated must be distinct joints in 1..{n}, got {actuated}")
+    if ranges and len(ranges) != len(actuated):
+        raise ValueError(f"ranges must give one (low, high) per motor, got {len(ranges)} for {len(actuated)}")
+    return tuple(actuated)
+
+
+def witness_motors(points: FArray, dirs: FArray, ground_link: int) -> tuple[int, ...]:
+    """The recommended motors of a loop measured at this configuration alone: its mobility
+    ``M = n - rank``, the admissible sets of M joints, base-mounted first, then the largest
+    smallest singular value (:mod:`overcon_cli.design.actuation`).
+
+    Raises
+    ------
+    ValueError
+        For a rigid loop (nothing to drive).
+    """
+    n = len(points)
+    rank = screw_rank(points, dirs)
+    if rank >= n:
+        raise ValueError("the loop is rigid at this configuration: there is nothing to drive")
+    return analyse(points, dirs, [], n - rank, rank).recommend(ground_link).motors
 
 
 def rrrs_to_mjcf(
@@ -208,45 +247,55 @@ def rrrs_to_mjcf(
 
 @dataclass(frozen=True)
 class Export:
-    """An MJCF document of an ``overcon`` subject and what went into it."""
+    """An MJCF document of an ``overcon`` subject and what went into it.
+
+    ``ranges`` is each motor's control range; ``stops`` says per motor why each side of it
+    ends there (empty: it reached :data:`~overcon_cli.kinematics.motion.REACH_RAD`), and
+    ``limited`` names the motors whose range stops short, as ``(motor joint, low, high)``.
+    """
 
     xml: str
     ground_link: int
     motors: tuple[int, ...]
     ee_link: int | None
     summary: str
+    ranges: tuple[tuple[float, float], ...] = ()
+    limited: tuple[tuple[int, float, float], ...] = ()
+    stops: tuple[tuple[str, str], ...] = ()
 
 
-def subject_mjcf(subject: Subject, ground: int | None = None, solver: SolverSettings | None = None) -> Export:
+def subject_mjcf(
+    subject: Subject,
+    ground: int | None = None,
+    solver: SolverSettings | None = None,
+    motors: Sequence[int] | None = None,
+) -> Export:
     """The MJCF model of a resolved subject (:func:`overcon_cli.design.subjects.resolve`).
 
     A loop is exported at its certified witness configuration, grounded at ``ground`` (default:
     the certified ground choice with the largest ee DoF; link ``n`` for a loop without an ee
-    link), with motors on the two joints of the ground link. An RRRS linkage is exported at the
-    closed configuration the subject chose, grounded at link 4, its input hinge 1 motored.
+    link), driven by its recommended motors (or ``motors``, when admissible): one position
+    actuator and one ``jointpos`` sensor each, so that nothing moves while they hold. Each
+    motor's control range is how far it turns from the witness with the others held, up to
+    1 rad each way and short of any actuation singularity
+    (:meth:`~overcon_cli.design.subjects.LoopSubject.motor_ranges`). An RRRS linkage is exported
+    at the closed configuration the subject chose, grounded at link 4, its input hinge 1
+    motored.
 
     Raises
     ------
     NotConstructible
         For a loop without certified geometry.
     DomainError
-        For a ground link that is not a link of the loop or is the ee link.
+        For a ground link that is not a link of the loop or is the ee link, or motors that are
+        not an admissible set.
     """
     from overcon_cli.design.subjects import LoopSubject
 
     if isinstance(subject, LoopSubject):
-        pts, dirs = subject.geometry()
-        n = subject.n
-        g = subject.check_ground(ground) if ground is not None else subject.default_ground() or n
-        motors = subject.motors(n, g)
-        choice = subject.ground_choice(g)
-        dof = f", ee DoF {choice.ee_dof}" if choice is not None else ""
-        note = (
-            f"overcon: {subject.id}, certified witness geometry (seed {subject.seed}), "
-            f"mobility {subject.mobility}{dof}; motors on joints {motors[0]} and {motors[1]}"
-        )
-        xml = loop_to_mjcf(pts, dirs, g, subject.ee_link, subject.id, motors, solver=solver, note=note)
-        return Export(xml, g, motors, subject.ee_link, note)
+        return _loop_export(subject, ground, solver, motors)
+    if motors is not None and tuple(motors) != (1,):
+        raise DomainError("--motors: an RRRS linkage has one motor, on hinge 1")
     hp, hd, c = subject.geometry()
     a13, a35, a57 = (math.degrees(x) for x in subject.configuration())
     note = (
@@ -255,3 +304,41 @@ def subject_mjcf(subject: Subject, ground: int | None = None, solver: SolverSett
         "motor on hinge 1"
     )
     return Export(rrrs_to_mjcf(hp, hd, c, subject.id, solver=solver, note=note), 4, (1,), None, note)
+
+
+def _loop_export(
+    subject: LoopSubject, ground: int | None, solver: SolverSettings | None, motors: Sequence[int] | None
+) -> Export:
+    pts, dirs = subject.geometry()
+    g = subject.drive_ground(subject.pick_ground(ground))
+    act = subject.actuation(g, motors)
+    strokes = subject.strokes(act.motors)
+    ranges = motor_ranges(strokes)
+    stops = tuple((down.stop, up.stop) for down, up in strokes)
+    limited = tuple(
+        (m, lo, hi) for m, (lo, hi) in zip(act.motors, ranges, strict=True) if min(-lo, hi) < REACH_RAD
+    )
+    choice = subject.ground_choice(g)
+    dof = f", ee DoF {choice.ee_dof}" if choice is not None else ""
+    note = (
+        f"overcon: {subject.id}, certified witness geometry (seed {subject.seed}), "
+        f"mobility {subject.mobility}{dof}; {motor_sentence(act.motors)}; {act.describe()}"
+        + "".join(f"; joint {m} turns {lo:+.3g}..{hi:+.3g} rad only" for m, lo, hi in limited)
+    )
+    xml = loop_to_mjcf(
+        pts, dirs, g, subject.ee_link, subject.id, act.motors, solver=solver, note=note, ranges=ranges
+    )
+    return Export(xml, g, act.motors, subject.ee_link, note, ranges, limited, stops)
+
+
+def motor_sentence(motors: Sequence[int]) -> str:
+    """``motors on joints 7, 6, 4 and 8`` (``motor on joint 1`` for one).
+
+    Examples
+    --------
+    >>> motor_sentence((7, 6, 4, 8)), motor_sentence((1,))
+    ('motors on joints 7, 6, 4 and 8', 'motor on joint 1')
+    """
+    if len(motors) == 1:
+        return f"motor on joint {motors[0]}"
+    return "motors on joints " + ", ".join(map(str, motors[:-1])) + f" and {motors[-1]}"

@@ -111,6 +111,8 @@ class ModelSpec:
         The links of each leg strictly between the ground and the end effector (coloured).
     note : str
         Added to the comment at the top of the document.
+    ranges : tuple of (float, float)
+        The control range of each motor (rad); empty for ``(-pi, pi)`` each.
     """
 
     sites: FArray = field(repr=False)
@@ -125,6 +127,7 @@ class ModelSpec:
     solver: SolverSettings = SolverSettings()
     legs: tuple[tuple[int, ...], tuple[int, ...]] = ((), ())
     note: str = ""
+    ranges: tuple[tuple[float, float], ...] = ()
 
     @property
     def n(self) -> int:

@@ -162,7 +162,8 @@ def _equality(spec: ModelSpec, plan: TreePlan, size: float) -> ET.Element:
 def _actuators(mj: ET.Element, spec: ModelSpec, size: float) -> None:
     """One position actuator and one ``jointpos`` sensor per motor."""
     act = ET.SubElement(mj, "actuator")
-    for i, j in enumerate(spec.actuated):
+    ranges = spec.ranges or [(-math.pi, math.pi)] * len(spec.actuated)
+    for i, (j, r) in enumerate(zip(spec.actuated, ranges, strict=True)):
         ET.SubElement(
             act,
             "position",
@@ -170,7 +171,7 @@ def _actuators(mj: ET.Element, spec: ModelSpec, size: float) -> None:
             joint=f"j{j}",
             kp=fmt(spec.solver.kp * size**2),
             dampratio=fmt(spec.solver.dampratio),
-            ctrlrange=fmt([-math.pi, math.pi]),
+            ctrlrange=fmt(r),
         )
     sens = ET.SubElement(mj, "sensor")
     for i, j in enumerate(spec.actuated):

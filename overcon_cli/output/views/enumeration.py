@@ -8,12 +8,12 @@ from typing import TYPE_CHECKING, Any
 from overcon_cli.output.report import Column, Report, Table
 
 if TYPE_CHECKING:
-    from overcon_cli.design.certification import Certification
+    from overcon_cli.design.certification import Certification, GroundChoice
     from overcon_cli.design.certified import CertifiedBondings
     from overcon_cli.design.compare import Comparison
     from overcon_cli.design.enumeration import Bonding, Enumeration
 
-__all__ = ["bonding_record", "comparison_lines", "enumeration"]
+__all__ = ["bonding_record", "comparison_lines", "enumeration", "ground_text"]
 
 
 def _groups_label(b: Bonding) -> str:
@@ -89,7 +89,7 @@ def enumeration(
                 rows.append(row)
                 if with_grounds:
                     for g in c.ground_choices:
-                        sub = ["", "", f"  ground {g.ground}", "", g.ee_dof, g.describe()]
+                        sub = ["", "", f"  ground {g.ground}", "", g.ee_dof, ground_text(g)]
                         if include_uncertified:
                             sub.insert(5, "")
                         rows.append(sub)
@@ -102,6 +102,19 @@ def enumeration(
         if not c.agrees
     ]
     return Report(record, tables, notes, items=items, csv=_bondings_csv(listed, certs))
+
+
+def ground_text(g: GroundChoice) -> str:
+    """A ground choice in one cell: legs, ee DoF, the recommended motors and their singularities."""
+    out = g.describe()
+    if g.actuation is not None:
+        a = g.actuation
+        out += f"; motors {' '.join(map(str, a.motors))}, min sigma {a.min_sigma:.3g}"
+        if a.singular_at:
+            out += f", actuation singular at {', '.join(p.describe() for p in a.singular_at)}"
+    if g.ee_singular_at:
+        out += f"; ee DoF drops at {', '.join(p.describe() for p in g.ee_singular_at)}"
+    return out
 
 
 def _bondings_csv(listed: Sequence[Bonding], certs: Mapping[str, Certification]) -> Table:

@@ -8,10 +8,13 @@ from overcon_cli.design.departures import DEPARTURES
 from overcon_cli.output.report import Column, Report, Table
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    from overcon_cli.design.actuation import PathPoint
     from overcon_cli.design.certification import Certification
     from overcon_cli.design.enumeration import Bonding
 
-__all__ = ["bonding_detail"]
+__all__ = ["bonding_detail", "points_text"]
 
 
 def bonding_detail(b: Bonding, c: Certification) -> Report:
@@ -54,36 +57,86 @@ def bonding_detail(b: Bonding, c: Certification) -> Report:
             conds,
         )
     )
-    if c.ground_choices:
-        rows = [
-            [
-                g.ground,
-                " ".join(map(str, g.legs[0])),
-                "yes" if g.redundant[0] else "no",
-                " ".join(map(str, g.legs[1])),
-                "yes" if g.redundant[1] else "no",
-                g.ee_dof,
-            ]
-            for g in c.ground_choices
-        ]
-        cols = [
-            Column("ground link", justify="right"),
-            Column("leg 1"),
-            Column("self-motion"),
-            Column("leg 2"),
-            Column("self-motion"),
-            Column("ee DoF", justify="right"),
-        ]
-        tables.append(Table("Ground choices (up to the loop's symmetries)", cols, rows))
-    if c.witness:
-        rows = [[i + 1, *(f"{x:.6f}" for x in ax)] for i, ax in enumerate(c.witness["axes"])]
-        cols = [
-            Column("joint", justify="right"),
-            *(Column(h, justify="right") for h in ("px", "py", "pz", "ux", "uy", "uz")),
-        ]
-        tables.append(Table("Witness geometry (axes at a closed configuration)", cols, rows))
+    tables += [t for t in (_grounds_table(c), _actuation_table(c), _witness_table(c)) if t is not None]
     flat = [[t.title, *row[:2]] for t in tables for row in t.cells()]
     csv_table = Table(
         "bonding", [Column("table"), Column("key"), Column("value")], [r + [""] * (3 - len(r)) for r in flat]
     )
     return Report(rec, tables, items=[rec], csv=csv_table)
+
+
+def _grounds_table(c: Certification) -> Table | None:
+    """Per ground choice: the two legs, their self-motion and the end effector's DoF."""
+    if not c.ground_choices:
+        return None
+    rows = [
+        [
+            g.ground,
+            " ".join(map(str, g.legs[0])),
+            "yes" if g.redundant[0] else "no",
+            " ".join(map(str, g.legs[1])),
+            "yes" if g.redundant[1] else "no",
+            g.ee_dof,
+        ]
+        for g in c.ground_choices
+    ]
+    cols = [
+        Column("ground link", justify="right"),
+        Column("leg 1"),
+        Column("self-motion"),
+        Column("leg 2"),
+        Column("self-motion"),
+        Column("ee DoF", justify="right"),
+    ]
+    return Table("Ground choices (up to the loop's symmetries)", cols, rows)
+
+
+def points_text(points: Sequence[PathPoint]) -> str:
+    """``path 2 at 0.43 rad, path 3 at 0.91 rad`` or ``none``."""
+    return ", ".join(p.describe() for p in points) or "none"
+
+
+def _actuation_table(c: Certification) -> Table | None:
+    """Per ground choice: the recommended motors and where the certified motion makes them, or
+    the end effector, singular."""
+    acts = [(g, g.actuation) for g in c.ground_choices if g.actuation is not None]
+    if not acts:
+        return None
+    rows = [
+        [
+            g.ground,
+            " ".join(map(str, a.motors)),
+            a.base_mounted,
+            f"{a.min_sigma:.3g}",
+            points_text(a.singular_at),
+            a.admissible,
+            points_text(g.ee_singular_at),
+        ]
+        for g, a in acts
+    ]
+    cols = [
+        Column("ground link", justify="right"),
+        Column("motors (motor1 first)"),
+        Column("on ground", justify="right"),
+        Column("min sigma", justify="right"),
+        Column("actuation singular at", wrap="words"),
+        Column("admissible sets", justify="right"),
+        Column("ee DoF drops at", wrap="words"),
+    ]
+    caption = (
+        "holding the motors leaves the loop rigid (passive screw matrix of rank n - M); sigma: its "
+        "smallest singular value, lengths in witness sizes, along the certified paths"
+    )
+    return Table("Actuation (recommended motors per ground choice)", cols, rows, caption)
+
+
+def _witness_table(c: Certification) -> Table | None:
+    """The witness axes, one row per joint."""
+    if not c.witness:
+        return None
+    rows = [[i + 1, *(f"{x:.6f}" for x in ax)] for i, ax in enumerate(c.witness["axes"])]
+    cols = [
+        Column("joint", justify="right"),
+        *(Column(h, justify="right") for h in ("px", "py", "pz", "ux", "uy", "uz")),
+    ]
+    return Table("Witness geometry (axes at a closed configuration)", cols, rows)
