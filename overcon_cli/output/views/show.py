@@ -115,17 +115,19 @@ def _actuation_table(c: Certification) -> Table | None:
         for g, a in acts
     ]
     cols = [
-        Column("ground link", justify="right"),
-        Column("motors (motor1 first)"),
+        Column("ground", justify="right"),
+        Column("motors"),
         Column("on ground", justify="right"),
         Column("min sigma", justify="right"),
-        Column("actuation singular at", wrap="words"),
-        Column("admissible sets", justify="right"),
-        Column("ee DoF drops at", wrap="words"),
+        Column("singular at", wrap="words"),
+        Column("admissible", justify="right"),
+        Column("ee DoF drops", wrap="words"),
     ]
     caption = (
-        "holding the motors leaves the loop rigid (passive screw matrix of rank n - M); sigma: its "
-        "smallest singular value, lengths in witness sizes, along the certified paths"
+        "motors: motor1 first; holding them leaves the loop rigid (passive screw matrix of rank n - M); "
+        "sigma: its smallest singular value, lengths in witness sizes, along the certified paths; "
+        "singular at: where on those paths it vanishes; admissible: how many sets of M joints hold the loop; "
+        "ee DoF drops: where the end effector's DoF falls below its value at the witness"
     )
     return Table("Actuation (recommended motors per ground choice)", cols, rows, caption)
 
