@@ -11,6 +11,8 @@ terminal_text      every control, format (bidi, zero-width, BOM), surrogate, pri
                    ``\\xNN``, ``\\uNNNN`` or ``\\UNNNNNNNN`` (nothing a terminal interprets)
 escape_for_line    :func:`terminal_text` of a message part, cut to a length (``…``)
 short_repr         a bounded one-line description of any value (quoted strings)
+json_text          JSON text (as ``json.dumps`` writes it) with DEL, the C1 controls and
+                   U+2028/U+2029 as ``\\uXXXX`` and a lone surrogate as its ``\\udXXX`` escape
 xml_text           the characters XML 1.0 cannot hold (C0 controls but tab and LF; lone
                    surrogates; U+FFFE, U+FFFF) and the other controls (CR, DEL, C1) as escapes
 xml_comment        :func:`xml_text` that can never end a comment: no ``--``, no final ``-``
@@ -45,6 +47,7 @@ __all__ = [
     "LATEX_SYMBOLS",
     "csv_cell",
     "escape_for_line",
+    "json_text",
     "latex_math",
     "latex_text",
     "markdown_text",
@@ -198,6 +201,34 @@ def short_repr(value: object, limit: int = VALUE_LIMIT) -> str:
     if isinstance(value, dict):
         return f"a mapping of {len(value)} key{'s' if len(value) != 1 else ''}"
     return f"<{type(value).__name__}>"
+
+
+# characters JSON may hold raw that break lines for some readers (str.splitlines, JavaScript)
+# or that a terminal takes for a control (C1: CSI, OSC)
+_JSON_BREAKS = re.compile("[\x7f-\x9f\u2028\u2029]")
+
+
+def json_text(text: str) -> str:
+    """JSON text (as ``json.dumps(..., ensure_ascii=False)`` writes it) in which every control
+    character is an escape: the C0 ones JSON escapes itself; DEL, the C1 controls and the
+    Unicode line separators become ``\\uXXXX`` (so only ``\\n`` ends a line and a terminal
+    shown the text acts on none of it) and a lone surrogate its ``\\udXXX`` escape (text UTF-8
+    can hold). These characters stand only inside JSON strings, where the escape is the same
+    value.
+
+    Examples
+    --------
+    >>> import json
+    >>> json_text(json.dumps(["\\x9b\\u2028\\ud800"], ensure_ascii=False))
+    '["\\\\u009b\\\\u2028\\\\ud800"]'
+    """
+    if _JSON_BREAKS.search(text):
+        text = _JSON_BREAKS.sub(lambda m: f"\\u{ord(m.group()):04x}", text)
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:  # a lone surrogate
+        text = text.encode("utf-8", "backslashreplace").decode("utf-8")
+    return text
 
 
 # XML 1.0 Char is #x9 | #xA | #xD | [#x20-#xD7FF] | [#xE000-#xFFFD] | [#x10000-#x10FFFF];

@@ -18,11 +18,10 @@ from __future__ import annotations
 import csv
 import json
 import math
-import re
 from collections.abc import Mapping, Sequence
 from typing import IO, TYPE_CHECKING, Any
 
-from overcon_cli.model.text import csv_cell, markdown_text, terminal_text
+from overcon_cli.model.text import csv_cell, json_text, markdown_text, terminal_text
 from overcon_cli.output.latex import PREAMBLE, latex_table
 from overcon_cli.output.report import cell_text
 
@@ -47,30 +46,14 @@ __all__ = [
 REPORT_FORMATS = ("table", "json", "jsonl", "csv", "markdown", "latex")
 
 
-# characters JSON may hold raw that break lines for some readers (str.splitlines, JavaScript)
-# or that a terminal takes for a control (C1: CSI, OSC)
-_JSON_BREAKS = re.compile("[\x7f-\x9f\u2028\u2029]")
-
-
 def dumps_json(data: Any, indent: int | None = 2) -> str:
-    """JSON text of plain data (non-ASCII kept, no NaN or infinity).
-
-    Every control character is an escape: the C0 ones as JSON always writes them, DEL, the C1
-    controls and the Unicode line separators as ``\\uXXXX`` (so only ``\\n`` ends a line, and
-    a terminal shown the text acts on none of it), a lone surrogate as its ``\\udXXX`` escape
-    (the same JSON value, and text that UTF-8 can hold).
+    """JSON text of plain data (non-ASCII kept, no NaN or infinity), every control character an
+    escape (:func:`~overcon_cli.model.text.json_text`).
 
     >>> dumps_json({"a": "\\x1b\\x9b\\u2028\\ud800"}, indent=None)
     '{"a": "\\\\u001b\\\\u009b\\\\u2028\\\\ud800"}'
     """
-    text = json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False)
-    if _JSON_BREAKS.search(text):  # only inside strings: the escape is the same JSON value
-        text = _JSON_BREAKS.sub(lambda m: f"\\u{ord(m.group()):04x}", text)
-    try:
-        text.encode("utf-8")
-    except UnicodeEncodeError:  # a lone surrogate
-        text = text.encode("utf-8", "backslashreplace").decode("utf-8")
-    return text
+    return json_text(json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False))
 
 
 def write_json(report: Report, out: IO[str]) -> None:

@@ -28,7 +28,7 @@ from typing import Any
 import networkx as nx
 
 from overcon_cli.model.errors import OutputError
-from overcon_cli.model.text import terminal_text, xml_text
+from overcon_cli.model.text import json_text, terminal_text, xml_text
 
 __all__ = [
     "GRAPH_FORMATS",
@@ -47,8 +47,8 @@ GRAPH_FORMATS = ("graphml", "gml", "json", "dot")
 
 
 def to_json(g: nx.Graph) -> str:
-    """Serialise with networkx's ``node_link_data`` (keys sorted, stable)."""
-    return json.dumps(nx.node_link_data(g, edges="edges"), sort_keys=True, ensure_ascii=False)
+    """Serialise with networkx's ``node_link_data`` (keys sorted, stable; controls escaped)."""
+    return json_text(json.dumps(nx.node_link_data(g, edges="edges"), sort_keys=True, ensure_ascii=False))
 
 
 def from_json(text: str | dict[str, Any]) -> nx.Graph:

@@ -56,3 +56,16 @@ def test_terminal_text_holds_nothing_a_terminal_acts_on(text):
     assert shown.isprintable() and not RAW_CONTROL.search(shown)
     assert terminal_text(shown) == shown
     assert terminal_text(text, keep="\n").split("\n") == [terminal_text(x) for x in text.split("\n")]
+
+
+@pytest.mark.parametrize("fmt", ["json", "graphml", "gml", "dot", "mjcf"])
+def test_an_export_to_stdout_sends_no_control_sequence(runner, tmp_path, fmt):
+    from tests.fuzz.support import good_documents, yaml_quote
+
+    body = good_documents()[1][0].split("\n", 1)[1]
+    path = tmp_path / "p.yaml"
+    name = yaml_quote("osc \x1b]0;x\x07 csi \x9b2J del \x7f")
+    path.write_text(f"name: {name}\n{body}", encoding="utf-8")
+    res = runner.invoke(cli, ["export", str(path), "--to", fmt, "-o", "-"])
+    assert res.exit_code == 0, res.stderr
+    assert not RAW_CONTROL.search(res.stdout.replace("\t", " ")), repr(RAW_CONTROL.search(res.stdout))
