@@ -74,9 +74,11 @@ def test_model_reads_no_files():
 # inside kinematics/rrrs/, bottom to top: a module imports only modules before it
 RRRS_ORDER = [
     "params",
+    "intrinsic",
     "algebra",
     "arcs",
     "chain",
+    "gap",
     "result",
     "branches",
     "assemblies",
@@ -106,6 +108,8 @@ def test_rrrs_imports_only_modules_below(name):
 def test_numeric_builds_only_on_se3():
     mods = {m for m in _imports(PKG / "kinematics" / "numeric.py") if m.startswith("overcon_cli.")}
     assert mods <= {"overcon_cli.kinematics.se3"}, mods
+    mods = {m for m in _imports(PKG / "kinematics" / "precise.py") if m.startswith("overcon_cli.")}
+    assert mods <= {"overcon_cli.kinematics.numeric"}, mods
 
 
 def _model_modules(path: Path) -> set[str]:

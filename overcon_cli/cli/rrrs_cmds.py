@@ -47,7 +47,11 @@ def _finite_tol(_: click.Context, __: click.Parameter, value: float) -> float:
     default=1e-12,
     show_default=True,
     callback=_finite_tol,
-    help="Closure tolerance relative to the link scale, in (0, 1e-3] (the rounding floor applies below it).",
+    help=(
+        "Certification tolerance of the samples, relative to the link scale, in (0, 1e-3]: a sample of "
+        "the motion is marked closed when its residual is at most this (or the rounding floor). It never "
+        "changes the verdict."
+    ),
 )
 @click.option(
     "--table",

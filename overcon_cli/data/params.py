@@ -5,10 +5,10 @@ Keys as in the paper (Fig. 2, Eq. 8), all required: ``a13 a24 a35 a46 a57 a68`` 
 centre); optional ``name`` (at most :data:`MAX_NAME` characters; ``null`` or absent: no name)
 and ``angles: deg|rad`` (default deg). Every number must be finite, lengths and coordinates at
 most :data:`MAX_LENGTH` in magnitude with a link scale of at least :data:`MIN_SCALE`, angles at
-most :data:`MAX_ANGLE_DEG` degrees. Relative to the link scale (which every length but ``a13``
-and the centre height ``zc`` is bounded by), ``a13`` and ``zc`` may be at most
-:data:`MAX_OFFSET_RATIO` times it: beyond that the hinge-1 offset they share swamps the
-geometry in rounding (shift them together instead). Files are read by
+most :data:`MAX_ANGLE_DEG` degrees. ``a13`` and ``zc`` may be anything within those limits: the
+text each number is written with is kept (:attr:`~overcon_cli.model.rrrs.RRRSParams.source`), so
+the height ``zc - a13`` is exact however far the frame origin is. A mapping may also hold
+``Decimal`` or ``Fraction`` values (kept exactly). Files are read by
 :mod:`overcon_cli.data.safe_yaml` (regular files of at most 1 MiB, no aliases, no duplicate keys).
 
 >>> params_from_mapping({"a13": 0}, "p.yaml")
@@ -22,6 +22,8 @@ from __future__ import annotations
 import difflib
 import math
 from collections.abc import Mapping
+from decimal import Decimal
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
@@ -42,7 +44,6 @@ __all__ = [
     "MAX_ANGLE_DEG",
     "MAX_LENGTH",
     "MAX_NAME",
-    "MAX_OFFSET_RATIO",
     "MIN_SCALE",
     "OPTIONAL",
     "load_params",
@@ -55,7 +56,6 @@ MAX_LENGTH = 1e100
 MIN_SCALE = 1e-100
 MAX_ANGLE_DEG = 1e6
 MAX_NAME = 200
-MAX_OFFSET_RATIO = 1e6
 
 
 def params_from_mapping(data: Any, file: str = "<params>") -> RRRSParams:
@@ -78,15 +78,46 @@ def params_from_mapping(data: Any, file: str = "<params>") -> RRRSParams:
     InputError
         For a missing, unknown or invalid key, or a linkage beyond the limits.
     """
-    mapping = _mapping(data, file)
+    mapping, source = _numbers(_mapping(data, file))
     f = Fields(mapping, lambda key, why: InputError(file, key, why))
     unit = _unit(mapping, file)
     values = {key: f.number(key) for key in NUMERIC_KEYS}
     _check_lengths(values, file)
     _check_angles(values, unit, file)
-    p = RRRSParams(**values, name=_name(mapping, file), unit=unit)
+    v = values
+    p = RRRSParams(
+        v["a13"],
+        v["a24"],
+        v["a35"],
+        v["a46"],
+        v["a57"],
+        v["a68"],
+        v["alpha24"],
+        v["alpha46"],
+        v["xc"],
+        v["yc"],
+        v["zc"],
+        name=_name(mapping, file),
+        unit=unit,
+        source={k: t for k, t in source.items() if k in LENGTH_KEYS + POINT_KEYS},
+    )
     _check_scale(p, file)
     return p
+
+
+def _numbers(data: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, str]]:
+    """The mapping with exact numbers (a ``Decimal``, a ``Fraction``, a number read with its text)
+    as floats, and the decimal text of each."""
+    out, source = dict(data), {}
+    for key, v in data.items():
+        if isinstance(v, (Decimal, Fraction)) and key in NUMERIC_KEYS:
+            if isinstance(v, Decimal) and not v.is_finite():
+                continue  # refused as non-finite below
+            source[key] = str(v) if isinstance(v, Decimal) else f"{v.numerator}/{v.denominator}"
+            out[key] = float(v)
+        elif isinstance(getattr(v, "text", None), str) and not isinstance(v, bool):
+            source[key] = v.text
+    return out, source
 
 
 def _mapping(data: Any, file: str) -> Mapping[str, Any]:
@@ -142,22 +173,13 @@ def _name(data: Mapping[str, Any], file: str) -> str:
 def _check_scale(p: RRRSParams, file: str) -> None:
     if p.scale < MIN_SCALE:
         raise InputError(file, None, f"the link scale {p.scale:g} is below {MIN_SCALE:g} (every length ~0)")
-    for key in ("a13", "zc"):
-        value = getattr(p, key)
-        if abs(value) > MAX_OFFSET_RATIO * p.scale:
-            raise InputError(
-                file,
-                key,
-                f"{value:g} is more than {MAX_OFFSET_RATIO:g} times the link scale {p.scale:g} "
-                "(shift a13 and zc together by the same amount)",
-            )
 
 
 def load_params(path: str | Path) -> RRRSParams:
-    """Read a ``params.yaml`` file (see :func:`params_from_mapping`)."""
-    return params_from_mapping(read_document(path), str(path))
+    """Read a ``params.yaml`` file (see :func:`params_from_mapping`), keeping each number's text."""
+    return params_from_mapping(read_document(path, keep_text=True), str(path))
 
 
 def parse_params(text: str, label: str = "<stdin>") -> RRRSParams:
-    """Parse one params document given as text (for ``check-rrrs -``)."""
-    return params_from_mapping(parse_text(text, label), label)
+    """Parse one params document given as text (for ``check-rrrs -``), keeping each number's text."""
+    return params_from_mapping(parse_text(text, label, keep_text=True), label)

@@ -61,7 +61,7 @@ from yaml.events import (
 )
 
 from overcon_cli.data.files import MAX_BYTES, PathArg, decode_utf8, file_label, read_bytes
-from overcon_cli.data.yaml_scalars import ScalarError, quote, resolve_plain
+from overcon_cli.data.yaml_scalars import ScalarError, quote, resolve_plain, with_text
 from overcon_cli.model.errors import InputError, escape_for_line, short_repr
 
 __all__ = [
@@ -123,6 +123,7 @@ class _StrictBuilder:
     max_depth: int = MAX_DEPTH
     max_nodes: int = MAX_NODES
     allow_nonfinite: bool = False
+    keep_text: bool = False
 
     if TYPE_CHECKING:  # the parser interface, from yaml.parser.Parser or yaml._yaml.CParser
 
@@ -265,9 +266,10 @@ class _StrictBuilder:
         if tag is None:
             if event.implicit[0] and event.style in (None, ""):
                 try:
-                    return resolve_plain(value, self.allow_nonfinite)
+                    out = resolve_plain(value, self.allow_nonfinite)
                 except ScalarError as exc:
                     raise self._fail(f"{exc} ({self._at(event)})") from None
+                return with_text(out, value) if self.keep_text else out
             return value
         if tag in _SCALAR_TAGS:
             return value
@@ -299,6 +301,7 @@ def parse_text(
     max_nodes: int = MAX_NODES,
     allow_nonfinite: bool = False,
     fast: bool = True,
+    keep_text: bool = False,
 ) -> object:
     """Parse one YAML document held in ``text`` under the rules of this module.
 
@@ -316,6 +319,10 @@ def parse_text(
         Accept ``.inf``, ``-.inf`` and ``.nan`` (default: refuse them).
     fast : bool
         Use libyaml's parser when PyYAML has it (same rules, about 20 times faster).
+    keep_text : bool
+        Return every number written as a plain scalar as a :class:`~overcon_cli.data.yaml_scalars
+        .FloatText` or :class:`~overcon_cli.data.yaml_scalars.IntText`: the ``float``/``int`` with
+        the ``text`` it was written as (the exact decimal).
 
     Returns
     -------
@@ -346,6 +353,7 @@ def parse_text(
         max_nodes,
         allow_nonfinite,
     )
+    loader.keep_text = keep_text
     try:
         return loader.get_single_data()
     finally:
@@ -360,6 +368,7 @@ def read_document(
     max_nodes: int = MAX_NODES,
     allow_nonfinite: bool = False,
     fast: bool = True,
+    keep_text: bool = False,
 ) -> object:
     """Read one YAML document from a regular file under all the rules of this module.
 
@@ -369,7 +378,7 @@ def read_document(
         The file; its name (decoded with ``os.fsdecode``) labels every error.
     max_bytes : int
         Size limit in bytes (default 1 MiB).
-    max_depth, max_nodes, allow_nonfinite, fast
+    max_depth, max_nodes, allow_nonfinite, fast, keep_text
         See :func:`parse_text`.
 
     Returns
@@ -386,5 +395,11 @@ def read_document(
     label = file_label(path)
     text = decode_utf8(read_bytes(path, max_bytes), label)
     return parse_text(
-        text, label, max_depth=max_depth, max_nodes=max_nodes, allow_nonfinite=allow_nonfinite, fast=fast
+        text,
+        label,
+        max_depth=max_depth,
+        max_nodes=max_nodes,
+        allow_nonfinite=allow_nonfinite,
+        fast=fast,
+        keep_text=keep_text,
     )

@@ -40,7 +40,7 @@ import sys
 
 from overcon_cli.model.errors import escape_for_line
 
-__all__ = ["VALUE_LIMIT", "ScalarError", "quote", "resolve_plain"]
+__all__ = ["VALUE_LIMIT", "FloatText", "IntText", "ScalarError", "quote", "resolve_plain", "with_text"]
 
 VALUE_LIMIT = 60  #: characters of a value quoted in a message
 
@@ -67,6 +67,52 @@ def quote(text: str) -> str:
     'a\\nb'
     """
     return "'" + escape_for_line(text, VALUE_LIMIT) + "'"
+
+
+class FloatText(float):
+    """A ``float`` that remembers the text it was written as (its exact decimal).
+
+    Examples
+    --------
+    >>> x = FloatText(0.1, "0.10")
+    >>> x == 0.1, x.text
+    (True, '0.10')
+    """
+
+    text: str
+
+    def __new__(cls, value: float, text: str) -> FloatText:
+        self = super().__new__(cls, value)
+        self.text = text
+        return self
+
+
+class IntText(int):
+    """An ``int`` that remembers the text it was written as."""
+
+    text: str
+
+    def __new__(cls, value: int, text: str) -> IntText:
+        self = super().__new__(cls, value)
+        self.text = text
+        return self
+
+
+def with_text(value: object, text: str) -> object:
+    """``value`` with its ``text`` kept when it is a number (not a bool), else ``value``.
+
+    Examples
+    --------
+    >>> with_text(3, "0x3").text, with_text(True, "true")
+    ('0x3', True)
+    """
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, float):
+        return FloatText(value, text)
+    if isinstance(value, int):
+        return IntText(value, text)
+    return value
 
 
 class ScalarError(Exception):

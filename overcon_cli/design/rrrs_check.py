@@ -42,7 +42,6 @@ __all__ = [
     "member_of",
     "problem_result",
     "synthesize",
-    "unit_scaled",
 ]
 
 STDIN = "-"
@@ -215,6 +214,8 @@ _RECORD_KEYS = (
     "full_rotation",
     "branches",
     "branch_points_deg",
+    "closure_gap",
+    "closure_gap_at_deg",
     "assembly_deg",
     "assemblies",
     "max_residual",
@@ -232,34 +233,13 @@ _RECORD_KEYS = (
 )
 
 
-RESCALE_BEYOND = 2.0**32  #: link scales outside [1/RESCALE_BEYOND, RESCALE_BEYOND] are rescaled
-
-
-def unit_scaled(p: RRRSParams) -> RRRSParams:
-    """``p`` itself, or, when its link scale is beyond :data:`RESCALE_BEYOND` either way, the same
-    linkage scaled by an exact power of two to a link scale in [0.5, 1).
-
-    The closure, the verdict and the family conditions are scale-free, and multiplying by a
-    power of two is exact in floating point, so nothing changes except that products of
-    lengths (up to the fourth power in Eq. 24) no longer overflow or underflow.
-
-    >>> q = unit_scaled(RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5).scaled(1e90))
-    >>> 0.5 <= q.scale < 1.0
-    True
-    """
-    s = p.scale
-    if 1.0 / RESCALE_BEYOND <= s <= RESCALE_BEYOND:
-        return p
-    return p.scaled(math.ldexp(1.0, -math.frexp(s)[1]))
-
-
 def check_params(
     catalog: FamilySource, p: RRRSParams, file: str, samples: int = 3600, tol: float = DEFAULT_TOL
 ) -> CheckResult:
     """Solve the closure of ``p`` and name its families when it moves.
 
-    The closure is solved at a link scale near 1 when ``p``'s is extreme (see
-    :func:`unit_scaled`); the record keeps ``p``'s own numbers.
+    Both are decided from the exact frame-free dimensions of ``p`` over its link scale, so any
+    scale and any frame give the same result; the record keeps ``p``'s own numbers.
 
     Parameters
     ----------
@@ -279,12 +259,11 @@ def check_params(
     CheckResult
         The closure, families and Table 2 rows of ``p``.
     """
-    q = unit_scaled(p)
     with np.errstate(all="ignore"), warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        c = solve(q, samples=samples, tol=tol)
-        fams = member_of(catalog, q) if c.mobile else ()
-        rows = printed_rows(catalog, q)
+        c = solve(p, samples=samples, tol=tol)
+        fams = member_of(catalog, p) if c.mobile else ()
+        rows = printed_rows(catalog, p)
     return CheckResult(
         file=file, params=p, closure=c, families=fams, table2_rows=rows, coefficients=_coefficients(p)
     )

@@ -1,9 +1,9 @@
 """The Table 2 families of RRRS linkages: which a linkage belongs to, and members built from keys.
 
 A family's conditions are the catalog's (``derived`` from Eq. 25, and the ``published`` Table 2
-rows as printed). Membership is decided like mobility: every condition must vanish within
-``IDENTITY_FACTOR`` times a first-order bound of its rounding (scale-free, unchanged by a frame
-shift).
+rows as printed). Membership is decided like mobility: every condition, evaluated from the exact
+frame-free dimensions, must vanish within ``IDENTITY_FACTOR`` times a first-order bound of what
+rounding those dimensions can do to it (scale-free, unchanged by a frame shift).
 
 >>> from overcon_cli.data.catalog import load_catalog
 >>> cat = load_catalog()
@@ -17,18 +17,20 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
-from overcon_cli.kinematics.numeric import IDENTITY_FACTOR, Bounded, U, datum, sin_cos
+from overcon_cli.kinematics.numeric import IDENTITY_FACTOR
+from overcon_cli.kinematics.precise import Precise, precise
 from overcon_cli.kinematics.rrrs import solve
 from overcon_cli.kinematics.rrrs.families import BUILDERS, SynthesisError
+from overcon_cli.kinematics.rrrs.intrinsic import intrinsic
 from overcon_cli.model.errors import short_repr
-from overcon_cli.model.rrrs import LENGTH_KEYS, RRRSParams
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog, FamilyCondition, RRRSFamily
+    from overcon_cli.model.rrrs import RRRSParams
     from overcon_cli.model.types import AngleUnit
 
 __all__ = [
@@ -39,7 +41,6 @@ __all__ = [
     "holds",
     "is_member",
     "member_of",
-    "normalized",
     "printed_rows",
     "synthesize",
 ]
@@ -55,38 +56,9 @@ class FamilySource(Protocol):
     def rrrs_families(self) -> Sequence[RRRSFamily]: ...
 
 
-def normalized(p: RRRSParams) -> RRRSParams:
-    """The same linkage with ``a24, a46, a68 >= 0``.
-
-    Reversing a link is a change of description only: ``(a24, alpha24)`` is ``(-a24, -alpha24)``;
-    family conditions use non-negative lengths.
-
-    Examples
-    --------
-    >>> normalized(RRRSParams(0, -1, 0, 0, 0, 0, 0.5, 0, 1, 0, 0)).alpha24
-    -0.5
-    """
-    a24, al24, a46, al46 = p.a24, p.alpha24, p.a46, p.alpha46
-    if a24 < 0:
-        a24, al24 = -a24, -al24
-    if a46 < 0:
-        a46, al46 = -a46, -al46
-    return replace(p, a24=a24, alpha24=al24, a46=a46, alpha46=al46, a68=abs(p.a68))
-
-
-def _bounded_symbols(p: RRRSParams) -> dict[str, Bounded]:
-    """The family names of ``p`` with first-order error bounds of the data."""
-    out = {k: datum(getattr(p, k)) for k in LENGTH_KEYS}
-    out["zc"] = datum(p.zc)
-    out["h"] = Bounded(p.h, U * (abs(p.zc) + abs(p.a13) + abs(p.h)))
-    out["R"] = Bounded(p.R, 2 * U * p.R)
-    out["S24"], out["C24"] = sin_cos(p.alpha24)
-    out["S46"], out["C46"] = sin_cos(p.alpha46)
-    return out
-
-
 def condition_residuals(conds: Sequence[FamilyCondition], p: RRRSParams) -> list[float]:
-    """``|lhs - rhs| / scale**dim`` of each condition (for display; membership uses :func:`holds`).
+    """``|lhs - rhs| / scale**dim`` of each condition, from the exact dimensions (membership is
+    :func:`holds`).
 
     Parameters
     ----------
@@ -100,12 +72,16 @@ def condition_residuals(conds: Sequence[FamilyCondition], p: RRRSParams) -> list
     list of float
         One scale-free residual per condition.
     """
-    vals, L = normalized(p).symbols(), p.scale
-    return [abs(c.formula.residual(vals)) / L**c.dim for c in conds]
+    vals = _symbols(p)
+    return [abs(precise(c.formula.value(vals)).f) for c in conds]
 
 
 def holds(conds: Sequence[FamilyCondition], p: RRRSParams) -> bool:
     """Whether every condition vanishes within ``IDENTITY_FACTOR`` times its rounding bound.
+
+    The names are the exact frame-free dimensions of ``p`` over its link scale (60 digits), each
+    uncertain by half an ulp, as for the closure itself; ``a13`` and ``zc`` (which only the
+    printed Table 2 rows use) are the frame's own.
 
     Parameters
     ----------
@@ -119,36 +95,37 @@ def holds(conds: Sequence[FamilyCondition], p: RRRSParams) -> bool:
     bool
         The same test that decides mobility: scale-free, unchanged by a frame shift.
     """
-    return _holds(conds, _bounded_symbols(normalized(p)))
+    return _holds(conds, _symbols(p))
 
 
-def _holds(conds: Sequence[FamilyCondition], vals: Mapping[str, Bounded]) -> bool:
-    return all(_as_bounded(c.formula.value(vals)).zero(IDENTITY_FACTOR) for c in conds)
+def _symbols(p: RRRSParams) -> dict[str, Precise]:
+    """The names of the family conditions for ``p``: its exact frame-free dimensions."""
+    return intrinsic(p).data(normalize_signs=True)
 
 
-def _as_bounded(v: Any) -> Bounded:
-    return v if isinstance(v, Bounded) else Bounded(float(v), 0.0)
+def _holds(conds: Sequence[FamilyCondition], vals: Mapping[str, Precise]) -> bool:
+    return all(precise(c.formula.value(vals)).zero(IDENTITY_FACTOR) for c in conds)
 
 
 def is_member(fam: RRRSFamily, p: RRRSParams) -> bool:
     """``p`` meets the family's conditions of genuine motion and none of its idle sub-families."""
-    return _is_member(fam, _bounded_symbols(normalized(p)))
+    return _is_member(fam, _symbols(p))
 
 
-def _is_member(fam: RRRSFamily, vals: Mapping[str, Bounded]) -> bool:
+def _is_member(fam: RRRSFamily, vals: Mapping[str, Precise]) -> bool:
     return _holds(fam.derived, vals) and not any(_holds(s, vals) for s in fam.idle_if)
 
 
 def member_of(catalog: FamilySource, p: RRRSParams) -> tuple[str, ...]:
-    """Ids of every family whose genuine-motion conditions hold for ``p`` (its bounded symbols
-    formed once for all families)."""
-    vals = _bounded_symbols(normalized(p))
+    """Ids of every family whose genuine-motion conditions hold for ``p`` (its symbols formed once
+    for all families)."""
+    vals = _symbols(p)
     return tuple(f.id for f in catalog.rrrs_families if _is_member(f, vals))
 
 
 def printed_rows(catalog: FamilySource, p: RRRSParams) -> tuple[str, ...]:
     """Ids of the families whose Table 2 row, as printed, holds for ``p``."""
-    vals = _bounded_symbols(normalized(p))
+    vals = _symbols(p)
     return tuple(f.id for f in catalog.rrrs_families if _holds(f.published, vals))
 
 

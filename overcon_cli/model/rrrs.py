@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Callable
-from dataclasses import KW_ONLY, InitVar, dataclass, replace
+from collections.abc import Callable, Mapping
+from dataclasses import KW_ONLY, InitVar, dataclass, field, replace
+from fractions import Fraction
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -39,6 +40,18 @@ NUMERIC_KEYS: tuple[str, ...] = LENGTH_KEYS + ANGLE_KEYS + POINT_KEYS
 NONNEG_KEYS: tuple[str, ...] = ("a24", "a46", "a68")  #: link lengths (the offsets are signed)
 #: names the family formulas of the catalog may use
 SYMBOLS: tuple[str, ...] = (*LENGTH_KEYS, "zc", "h", "R", "S24", "C24", "S46", "C46")
+
+
+def _rational(text: str) -> Fraction | None:
+    """The number a YAML numeral stands for, exactly (``None`` if it is not one)."""
+    try:
+        return Fraction(text.strip())
+    except (ValueError, ZeroDivisionError):
+        pass
+    try:
+        return Fraction(int(text.strip(), 0))
+    except ValueError:
+        return None
 
 
 def to_radians(x: float, unit: str, name: str = "unit") -> float:
@@ -94,6 +107,11 @@ class RRRSParams:
     unit : {"rad", "deg"}, keyword-only
         Unit of ``alpha24`` and ``alpha46`` as given (default ``"rad"``, the stored unit, so that
         :func:`dataclasses.replace` keeps the twists).
+    source : mapping of str to str, keyword-only
+        The decimal text each length or coordinate was written with (the file reader keeps it):
+        :meth:`exact` reads the number from it, so ``zc - a13`` is exact digit for digit. A text
+        that does not round to the stored float (a value replaced since) is ignored, and a number
+        without one is the decimal its ``repr`` writes.
 
     Raises
     ------
@@ -115,6 +133,7 @@ class RRRSParams:
     name: str = ""
     _: KW_ONLY
     unit: InitVar[AngleUnit] = "rad"
+    source: Mapping[str, str] = field(default_factory=dict, repr=False, compare=False, hash=False)
 
     def __post_init__(self, unit: AngleUnit) -> None:
         for key in NUMERIC_KEYS:
@@ -125,6 +144,35 @@ class RRRSParams:
             if not math.isfinite(x):
                 raise ValueError(f"{key}: must be finite, got {x}")
             object.__setattr__(self, key, to_radians(x, unit) if key in ANGLE_KEYS else x)
+
+    def exact(self, key: str) -> Fraction:
+        """The exact value of a length or coordinate: its decimal text if known, else the shortest
+        decimal of the float (its ``repr``: what a file written from it holds).
+
+        Parameters
+        ----------
+        key : str
+            One of :data:`LENGTH_KEYS` or :data:`POINT_KEYS`.
+
+        Returns
+        -------
+        Fraction
+            The number the text says when the text rounds to the stored float, else the number
+            ``repr`` of the float says.
+
+        Examples
+        --------
+        >>> p = RRRSParams(0.1, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0.7, source={"a13": "0.1000000000000000000001"})
+        >>> p.exact("a13"), p.exact("zc")
+        (Fraction(1000000000000000000001, 10000000000000000000000), Fraction(7, 10))
+        """
+        value = float(getattr(self, key))
+        text = self.source.get(key)
+        if text is not None:
+            q = _rational(text)
+            if q is not None and float(q) == value:
+                return q
+        return Fraction(repr(value))
 
     @property
     def h(self) -> float:

@@ -127,7 +127,8 @@ def tidy(x: float) -> float:
 
 
 def params_yaml(p: Any, typed: Mapping[str, str] | None = None) -> str:
-    """An RRRS linkage as ``params.yaml`` text (degrees): keys the user set keep their typed text."""
+    """An RRRS linkage as ``params.yaml`` text (degrees): keys the user set keep their typed text;
+    only the twists are tidied (lengths are written as their floats, digit for digit)."""
     lines = []
     for k, v in p.to_mapping("deg").items():
         if isinstance(v, str):
@@ -135,7 +136,7 @@ def params_yaml(p: Any, typed: Mapping[str, str] | None = None) -> str:
         elif typed and k in typed:
             lines.append(f"{k}: {typed[k]}")
         else:
-            lines.append(f"{k}: {tidy(float(v))!r}")
+            lines.append(f"{k}: {tidy(float(v)) if k.startswith('alpha') else float(v)!r}")
     return "\n".join(lines) + "\n"
 
 

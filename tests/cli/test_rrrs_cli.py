@@ -200,3 +200,41 @@ def test_debug_shows_the_traceback_of_a_bad_file_and_keeps_the_batch(tmp_path, r
     assert plain.exit_code == debug.exit_code == 2
     assert "Traceback" not in plain.stderr and plain.stderr.count("\n") == 1
     assert "Traceback (most recent call last)" in debug.stderr and "mobile" in debug.stdout
+
+
+def test_the_closure_gap_is_in_every_record_and_in_the_table_when_not_mobile(runner, tmp_path, good):
+    rigid = _write(tmp_path, "rigid.yaml", RIGID.to_mapping())
+    res = runner.invoke(cli, ["check-rrrs", good, rigid, "--format", "json"])
+    assert res.exit_code == 1
+    mobile, stuck = json.loads(res.stdout)
+    assert mobile["closure_gap"] < 1e-14 and stuck["closure_gap"] > 1e-3
+    assert isinstance(stuck["closure_gap_at_deg"], float)
+    table = runner.invoke(cli, ["check-rrrs", good, rigid])
+    assert table.exit_code == 1
+    assert f"{stuck['closure_gap']:.2e}" in table.stdout
+    assert f"{mobile['closure_gap']:.2e}" not in table.stdout
+
+
+def test_a13_and_zc_far_from_the_linkage_are_read_and_checked(runner, tmp_path, cat):
+    """No limit on a13, zc relative to the link scale: the Waldron member (h = 0) at 1530250."""
+    m = synthesize(cat, "waldron-spherical-bennett", {"a13": 0.0}).to_mapping()
+    m.update(a13=1530250.0, zc=1530250.0)
+    res = runner.invoke(cli, ["check-rrrs", _write(tmp_path, "far.yaml", m), "--format", "json"])
+    assert res.exit_code == 0 and json.loads(res.stdout)[0]["verdict"] == "mobile"
+
+
+@pytest.mark.parametrize("fid", FAMILIES)
+@pytest.mark.parametrize("a13", ["1e6", "-123456.7", "1e12"])
+def test_synth_then_check_is_mobile_however_far_the_frame(runner, tmp_path, fid, a13):
+    """synth-rrrs writes the decimals it checked: the file is the member, at any a13."""
+    out = str(tmp_path / "p.yaml")
+    made = runner.invoke(cli, ["synth-rrrs", fid, "--set", f"a13={a13}", "-o", out])
+    assert made.exit_code == 0, made.stderr
+    res = runner.invoke(cli, ["check-rrrs", out, "--format", "json"])
+    rec = json.loads(res.stdout)[0]
+    assert res.exit_code == 0 and fid in rec["families"], rec["reason"]
+
+
+def test_tol_help_says_it_never_changes_the_verdict(runner):
+    res = runner.invoke(cli, ["check-rrrs", "--help"])
+    assert res.exit_code == 0 and "never changes the verdict" in " ".join(res.stdout.split())

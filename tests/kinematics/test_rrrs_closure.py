@@ -8,7 +8,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from overcon_cli.data.catalog import load_catalog
@@ -16,6 +16,7 @@ from overcon_cli.data.params import params_from_mapping
 from overcon_cli.design import rrrs_families as rrrs_check
 from overcon_cli.kinematics.rrrs import algebra, branches, chain, closure, params
 from overcon_cli.kinematics.rrrs.families import SynthesisError
+from tests.support.exact_frames import moved
 from tests.support.paper_eq10 import eq10
 
 rc = SimpleNamespace(
@@ -145,9 +146,17 @@ def test_coefficients_vanish_at_every_closure_and_ocr_signs_do_not() -> None:
         mag = sum(abs(x) for x in k.values()) * max(1.0, p.R) ** 2 + 1e-300
         worst = max(worst, abs(float(overconstraint(p, th))) / mag)
         al, be = p.xc * math.sin(th) - p.yc * math.cos(th), p.xc * math.cos(th) + p.yc * math.sin(th)
-        t = rc.Terms.of(p)
-        b_ocr = 8 * p.a46**2 * t.r4.v * t.S24.v + 4 * p.a35 * t.r3.v * t.S24.v * t.S46.v**2
-        c_ocr = 4 * p.a24 * t.r3.v * t.S46.v**2
+        s24, c24, s46, c46 = (
+            math.sin(p.alpha24),
+            math.cos(p.alpha24),
+            math.sin(p.alpha46),
+            math.cos(p.alpha46),
+        )
+        h = p.h
+        r3 = p.R**2 + h**2 + p.a24**2 + p.a35**2 - p.a46**2 - p.a57**2 - p.a68**2 - 2 * p.a35 * h * c24
+        r4 = c24 * h - p.a57 * c46 - p.a35
+        b_ocr = 8 * p.a46**2 * r4 * s24 + 4 * p.a35 * r3 * s24 * s46**2
+        c_ocr = 4 * p.a24 * r3 * s46**2
         f_ocr = k["A"] * al**2 + b_ocr * al + c_ocr * be + k["D"] * al * be + k["E"]
         ocr_worst = max(ocr_worst, abs(f_ocr) / mag)
     assert worst < 1e-13
@@ -374,6 +383,7 @@ def test_family_members_move_genuinely_and_perturbations_do_not(fid: str, seed: 
 @pytest.mark.parametrize("fid", FAMILY_IDS)
 @given(seed=st.integers(0, 10_000), sign=st.sampled_from([-1.0, 1.0]))
 @FAST
+@example(seed=474, sign=-1.0)  # bennett-spherical, h = 3.8e-5: the 1e-9 miss changes r3 by 7.6e-14 only
 def test_random_near_misses_1e9_are_not_mobile(fid: str, seed: int, sign: float) -> None:
     p = _member(fid, seed)
     key = BREAKING[fid][(seed // 7) % len(BREAKING[fid])]
@@ -392,31 +402,35 @@ def test_near_misses_are_not_mobile(fid: str) -> None:
 
 @pytest.mark.parametrize("fid", FAMILY_IDS)
 @given(
-    k=st.floats(-6, 6),
+    k=st.integers(-6, 6),
     s=st.floats(-1000, 1000),
     samples=st.sampled_from([360, 3600, 36000]),
     seed=st.integers(0, 1000),
     which=st.sampled_from(["member", "perturbed", "idle"]),
 )
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-def test_invariance_scale_shift_units_samples(
-    fid: str, k: float, s: float, samples: int, seed: int, which: str
+def test_invariance_exact_scale_and_shift_units_samples(
+    fid: str, k: int, s: float, samples: int, seed: int, which: str
 ) -> None:
+    """Scaled by 10**k and shifted along hinge 1 exactly (on the file's digits), at any number of
+    samples: the same verdict, families and assemblies; written in degrees or radians: the same
+    verdict and families."""
     p = _member(fid, seed)
     if which == "perturbed":
         p = _off(p, BREAKING[fid][0], 1e-6)
     elif which == "idle":
         p = SYM_EQUAL_TWISTS if seed % 2 else PRINTED_HARRISBERGER
+    p = moved(p)
     ref = solve(p, samples=360)
     fam = families_of(ref)
-    q = p.scaled(10.0**k).shifted(s * p.scale * 10.0**k)
-    q = params_from_mapping(q.to_mapping("deg" if seed % 2 else "rad"), "q.yaml")
+    q = moved(p, shift=repr(s * p.scale), scale=f"1e{k}")
     c = solve(q, samples=samples)
     assert c.verdict == ref.verdict, (ref.reason, c.reason)
     assert families_of(c) == fam
-    if ref.verdict == "rigid":  # the same assemblies (a near-double root may split or merge)
-        for a, b in ((c.assembly_deg, ref.assembly_deg), (ref.assembly_deg, c.assembly_deg)):
-            assert all(min(abs((x - y + 180) % 360 - 180) for y in b) < 0.5 for x in a)
+    assert c.assembly_deg == ref.assembly_deg and c.closure_gap == ref.closure_gap
+    u = params_from_mapping(p.to_mapping("deg" if seed % 2 else "rad"), "q.yaml")
+    cu = solve(u, samples=samples)
+    assert cu.verdict == ref.verdict and families_of(cu) == fam
 
 
 def test_scale_is_intrinsic() -> None:
@@ -546,7 +560,7 @@ def test_family_conditions_are_scale_free() -> None:
         r1 = condition_residuals(fam.derived, p)
         r2 = condition_residuals(fam.derived, p.scaled(1e4))
         assert max(r1) < 1e-12 and max(r2) < 1e-12
-        assert holds(fam.derived, p.shifted(1e3))
+        assert holds(fam.derived, moved(p, shift="1e3")) and holds(fam.derived, moved(p, shift="1e9"))
 
 
 # ------------------------------------------------------------------------------ synthesis and arguments
@@ -601,37 +615,6 @@ def test_printed_harrisberger_stays_idle_at_any_resolution(samples) -> None:
     c = solve(replace(PRINTED_HARRISBERGER, xc=1.3 * math.cos(D(30)), yc=0.65), samples=samples)
     assert c.verdict == "idle"
     assert all("alpha35" in b.locked for b in c.branches)
-
-
-def test_joint_ranges_start_in_the_principal_interval() -> None:
-    """Ranges are unwrapped over the motion and start in (-180, 180]: a full turn of a hinge
-    reads [lo, lo + 360], never [-523, -163]."""
-    from pathlib import Path
-
-    from overcon_cli.data.params import load_params
-
-    c = solve(load_params(Path(__file__).parents[2] / "examples" / "mobile.yaml"), samples=720)
-    assert c.verdict == "mobile"
-    for b in c.branches:
-        for key in ("alpha35", "alpha57"):
-            lo, hi = b.joint_ranges_deg[key]
-            assert -180.0 < lo <= 180.0 and hi >= lo, (key, lo, hi)
-
-
-def test_ranges_over_several_intervals_do_not_add_turns() -> None:
-    """A plano-spherical four-bar moving on two intervals: its hinge stays within half a turn on
-    each branch, and the merged range says so (not the 540 degrees of a naive hull)."""
-    p = synthesize("bennett-plano-spherical", {"R": 1.5, "a46": 0.5, "a24": 1.5})
-    c = solve(p, samples=3600)
-    assert c.verdict == "mobile" and len(c.motion) == 2
-    for b in c.branches:
-        for key in ("alpha35", "alpha57"):
-            lo, hi = b.joint_ranges_deg[key]
-            assert -180.0 < lo <= 180.0 and 0.0 <= hi - lo <= 360.0, (b.label, key, lo, hi)
-            for iv in b.interval_ranges_deg:
-                a, z = iv[key]
-                shift = 360.0 * math.floor((a - lo + 1e-9) / 360.0)
-                assert lo - 1e-9 <= a - shift and z - shift <= hi + 1e-9, (key, iv[key], lo, hi)
 
 
 def test_family_overlaps_of_the_defaults() -> None:

@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 
 from overcon_cli.data.catalog import load_catalog
-from overcon_cli.design import rrrs_check
+from overcon_cli.design import rrrs_families as rrrs_check
 from overcon_cli.kinematics.numeric import Bounded
 from overcon_cli.kinematics.rrrs import U, branches, closure
+from overcon_cli.kinematics.rrrs.intrinsic import intrinsic
+from tests.support.exact_frames import moved
 
 CAT = load_catalog()
 FAMILY_IDS = tuple(f.id for f in CAT.rrrs_families)
@@ -54,14 +56,15 @@ def test_joint_ranges_at_the_fewest_samples_match_a_fine_grid(fid):
 
 
 @pytest.mark.parametrize("fid", FAMILY_IDS)
-def test_far_frame_shift_is_covered_by_the_rounding_floor(fid):
-    """Kills O5: moved 1e6 link scales along hinge 1 a member still certifies, because the
-    residual tolerance is max(tol, 64 u M / scale)."""
-    p = rrrs_check.synthesize(CAT, fid).shifted(1e6 * rrrs_check.synthesize(CAT, fid).scale)
-    c = closure.solve(p, samples=360)
-    assert c.tol_used == pytest.approx(max(c.tol, 64 * U * p.magnitude / p.scale))
-    assert c.tol_used > c.tol
-    assert c.verdict == "mobile", c.reason
+def test_a_far_frame_shift_changes_no_tolerance(fid):
+    """Moved 1e6 and 1e12 link scales along hinge 1 exactly, a member certifies with the same
+    rounding floor (64 u M, M the sum of the frame-free dimensions over the scale) as unmoved."""
+    p = moved(rrrs_check.synthesize(CAT, fid))
+    c0 = closure.solve(p, samples=360)
+    for shift in (1e6, 1e12):
+        c = closure.solve(moved(p, shift=repr(shift * p.scale)), samples=360)
+        assert c.verdict == c0.verdict == "mobile", c.reason
+        assert c.tol_used == c0.tol_used == max(c.tol, 64 * U * intrinsic(p).magnitude())
 
 
 def test_bounded_arithmetic_covers_its_own_rounding():

@@ -1,20 +1,30 @@
-"""The overconstraint of the RRRS closure as trigonometric polynomials with rounding bounds.
+"""The overconstraint of the RRRS closure as trigonometric polynomials, decided against the data.
 
-Eqs. (21)-(25) with a first-order error bound carried through every operation
-(:class:`~overcon_cli.kinematics.numeric.Bounded`), so that "this coefficient is zero" is
-decided against the rounding of the data and the arithmetic; :func:`structure` says which closed
-form applies and which polynomials decide closure.
+Eqs. (21)-(25) are evaluated from the exact frame-free dimensions of the linkage
+(:mod:`~overcon_cli.kinematics.rrrs.intrinsic`) over the link scale, to 60 digits, with a
+first-order bound of the rounding of those dimensions (half an ulp each) carried through every
+operation (:class:`~overcon_cli.kinematics.precise.Precise`): "this coefficient is zero" means
+"it is within ``IDENTITY_FACTOR`` times what rounding the dimensions can do to it", never
+"within the rounding of the arithmetic", and depends on nothing a frame shift, a turn about
+hinge 1 or a scaling can change. :func:`structure` says which closed form applies and which
+polynomials decide closure.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from functools import cached_property
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
-from overcon_cli.kinematics.numeric import Bounded, TrigPoly, datum, sin_cos
+from overcon_cli.kinematics import precise as pr
+from overcon_cli.kinematics.numeric import Bounded, TrigPoly
+from overcon_cli.kinematics.rrrs.intrinsic import Intrinsic, intrinsic
 from overcon_cli.kinematics.rrrs.params import FloatArray, RRRSParams, U
+
+if TYPE_CHECKING:
+    from overcon_cli.kinematics.precise import Precise
 
 #: the closed form that applies (see :class:`Structure`)
 Case = Literal["generic", "a46=0", "S46=0", "a68=0", "coaxial-23"]
@@ -30,63 +40,63 @@ __all__ = [
     "structure",
 ]
 
+_ZERO = Bounded(0.0, 0.0)
+
 # ------------------------------------------------------------------------------ terms of Eqs. (21)-(25)
 
 
 @dataclass(frozen=True)
 class Terms:
-    """Inputs and intermediate quantities of Eqs. (21)-(25) with error bounds.
+    """Inputs and intermediate quantities of Eqs. (21)-(25) over the link scale, with data bounds.
 
     Parameters
     ----------
-    a24, a35, a46, a57, a68 : Bounded
+    a24, a35, a46, a57, a68 : Precise
         Link lengths and offsets.
-    h, R : Bounded
+    h, R : Precise
         ``zc - a13`` and the distance of the S centre from hinge 1.
-    S24, C24, S46, C46 : Bounded
+    S24, C24, S46, C46 : Precise
         Sines and cosines of the twists.
-    r3, r4 : Bounded
+    r3, r4 : Precise
         The ``r3`` and ``r4`` of Eqs. (21)-(22).
     """
 
-    a24: Bounded
-    a35: Bounded
-    a46: Bounded
-    a57: Bounded
-    a68: Bounded
-    h: Bounded
-    R: Bounded
-    S24: Bounded
-    C24: Bounded
-    S46: Bounded
-    C46: Bounded
-    r3: Bounded
-    r4: Bounded
+    a24: Precise
+    a35: Precise
+    a46: Precise
+    a57: Precise
+    a68: Precise
+    h: Precise
+    R: Precise
+    S24: Precise
+    C24: Precise
+    S46: Precise
+    C46: Precise
+    r3: Precise
+    r4: Precise
 
     @classmethod
-    def of(cls, p: RRRSParams) -> Terms:
-        """Build the bounded terms of ``p``.
+    def of(cls, p: RRRSParams | Intrinsic) -> Terms:
+        """The terms of a linkage, every frame-free dimension uncertain by half an ulp.
 
         Parameters
         ----------
-        p : RRRSParams
-            The linkage; every input is taken as uncertain by half an ulp.
+        p : RRRSParams or Intrinsic
+            The linkage (or its exact dimensions).
 
         Returns
         -------
         Terms
-            The terms with their error bounds.
+            The terms over the link scale, with their data bounds.
 
         Examples
         --------
-        >>> Terms.of(RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)).h.v
+        >>> float(Terms.of(RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)).h.v)
         0.5
         """
-        a24, a35, a46, a57, a68 = (datum(v) for v in (p.a24, p.a35, p.a46, p.a57, p.a68))
-        h = Bounded(p.h, U * (abs(p.zc) + abs(p.a13) + abs(p.h)))
-        R = Bounded(p.R, 2.0 * U * p.R)
-        S24, C24 = sin_cos(p.alpha24)
-        S46, C46 = sin_cos(p.alpha46)
+        d = (p if isinstance(p, Intrinsic) else intrinsic(p)).data()
+        a24, a35, a46, a57, a68, h, R = (d[k] for k in ("a24", "a35", "a46", "a57", "a68", "h", "R"))
+        S24, C24, S46, C46 = d["S24"], d["C24"], d["S46"], d["C46"]
         r3 = R * R + h * h + a24 * a24 + a35 * a35 - a46 * a46 - a57 * a57 - a68 * a68 - 2 * a35 * h * C24
         r4 = C24 * h - a57 * C46 - a35
         return cls(a24, a35, a46, a57, a68, h, R, S24, C24, S46, C46, r3, r4)
@@ -97,15 +107,15 @@ class Terms:
 
 def p_poly(t: Terms) -> TrigPoly:
     """P(psi) = r3 - 2 a35 S24 R sin psi - 2 a24 R cos psi  (2 a46 a68 C57 = P, Eq. 21)."""
-    return TrigPoly(t.r3, -2 * t.a24 * t.R, -2 * t.a35 * t.S24 * t.R)
+    return TrigPoly(t.r3.bounded(), (-2 * t.a24 * t.R).bounded(), (-2 * t.a35 * t.S24 * t.R).bounded())
 
 
 def q_poly(t: Terms) -> TrigPoly:
     """Q(psi) = r4 + S24 R sin psi  (a68 S46 S57 = Q, Eq. 22)."""
-    return TrigPoly(t.r4, Bounded(0.0, 0.0), t.S24 * t.R)
+    return TrigPoly(t.r4.bounded(), _ZERO, (t.S24 * t.R).bounded())
 
 
-def _abcde(t: Terms) -> dict[str, Bounded]:
+def _abcde(t: Terms) -> dict[str, Precise]:
     s24s, s46s, a46s = t.S24 * t.S24, t.S46 * t.S46, t.a46 * t.a46
     A = 4 * a46s * s24s + 4 * t.a35 * t.a35 * s24s * s46s - 4 * t.a24 * t.a24 * s46s
     B = 8 * a46s * t.r4 * t.S24 - 4 * t.a35 * t.r3 * t.S24 * s46s
@@ -124,9 +134,9 @@ def _f_poly(t: Terms) -> TrigPoly:
     """F(psi) of Eq. (24) with alpha = R sin psi, beta = R cos psi."""
     k = _abcde(t)
     R2 = t.R * t.R
-    return TrigPoly(
-        k["E"] + 0.5 * k["A"] * R2, k["C"] * t.R, k["B"] * t.R, -0.5 * k["A"] * R2, 0.5 * k["D"] * R2
-    )
+    half = pr.precise(0.5)
+    coefs = (k["E"] + half * k["A"] * R2, k["C"] * t.R, k["B"] * t.R, -half * k["A"] * R2, half * k["D"] * R2)
+    return TrigPoly(*(c.bounded() for c in coefs))
 
 
 def coefficients(p: RRRSParams) -> dict[str, float]:
@@ -134,7 +144,9 @@ def coefficients(p: RRRSParams) -> dict[str, float]:
 
     ``A alpha^2 + B alpha + C beta + D alpha beta + E = 0`` with ``alpha = xc S13 - yc C13``,
     ``beta = xc C13 + yc S13``. Compared with the OCR copy, B and C carry a minus sign on their
-    ``r3`` terms and Eq. (23) has ``S46^2`` (not ``S46``) on its second term.
+    ``r3`` terms and Eq. (23) has ``S46^2`` (not ``S46``) on its second term. They are formed from
+    the exact frame-free dimensions (a frame shift changes none of them) and rounded once; one
+    beyond the float range is infinite.
 
     Parameters
     ----------
@@ -144,7 +156,8 @@ def coefficients(p: RRRSParams) -> dict[str, float]:
     Returns
     -------
     dict
-        ``{"A": ..., "B": ..., "C": ..., "D": ..., "E": ...}``.
+        ``{"A": ..., "B": ..., "C": ..., "D": ..., "E": ...}`` in units of length**4 (A: **2, B
+        and C: **3).
 
     Examples
     --------
@@ -152,7 +165,10 @@ def coefficients(p: RRRSParams) -> dict[str, float]:
     >>> all(abs(v) < 1e-12 for v in coefficients(p).values())
     True
     """
-    return {k: v.v for k, v in _abcde(Terms.of(p)).items()}
+    ip = intrinsic(p)
+    L = pr.sqrt(ip.L2)
+    dims = {"A": 2, "B": 3, "C": 3, "D": 2, "E": 4}
+    return {k: float(v.v * L ** dims[k]) for k, v in _abcde(Terms.of(ip)).items()}
 
 
 def overconstraint(p: RRRSParams, alpha13: FloatArray | float) -> FloatArray:
@@ -199,13 +215,14 @@ class Structure:
     case : Case
         The closed form, as above.
     terms : Terms
-        The bounded terms of the linkage.
+        The terms of the linkage over its link scale, with data bounds.
     conditions : tuple of TrigPoly
         Polynomials in ``psi = alpha13 - phi`` that must vanish for closure.
     inequality : (TrigPoly, Bounded) or None
         For two branches, ``(X, xmax)``: closure needs ``|X| <= |xmax|``.
     phi : float
-        Azimuth of the S centre (0 when ``R = 0``), radians.
+        Azimuth of the S centre (0 when ``R = 0``), radians; the polynomials are in
+        ``psi = alpha13 - phi``, so they are the same for every turn of the S centre.
     flags : tuple of str
         Degenerate placements found: ``coaxial-12``, ``R=0``.
     """
@@ -227,19 +244,47 @@ class Structure:
         """True when every closure condition holds for all alpha13 (within its error bound)."""
         return all(c.identically_zero() for c in self.conditions)
 
+    @cached_property
+    def conditioning(self) -> tuple[float, float]:
+        """Rounding bounds of ``C57`` from Eq. (21) and of ``S57`` from Eq. (22) (scale-free): which
+        of the two determines alpha57 better."""
+        t = self.terms
+        pp, qq = p_poly(t), q_poly(t)
+        den_c, den_s = abs(2 * t.a46.f * t.a68.f), abs(t.a68.f * t.S46.f)
+        err_c = (pp.c0.e + pp.c1.e + pp.s1.e) / den_c if den_c > 0 else float("inf")
+        err_s = (qq.c0.e + qq.s1.e) / den_s if den_s > 0 else float("inf")
+        return err_c, err_s
 
-def structure(p: RRRSParams) -> Structure:
-    """Case analysis of ``p`` (see :class:`Structure`).
+    @property
+    def margin(self) -> float:
+        """The largest ``|c| / err(c)`` over the coefficients of the closure conditions: at most
+        ``IDENTITY_FACTOR`` for an identity (how deep inside the rounding band it lies).
+
+        Examples
+        --------
+        >>> structure(RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5)).margin < 64
+        True
+        """
+        return max(
+            (abs(c.v) / c.e if c.e > 0 else (0.0 if c.v == 0 else float("inf")))
+            for f in self.conditions
+            for c in f.coefs
+        )
+
+
+def structure(p: RRRSParams | Intrinsic) -> Structure:
+    """Case analysis of a linkage (see :class:`Structure`), from its exact frame-free dimensions.
 
     Parameters
     ----------
-    p : RRRSParams
-        The linkage.
+    p : RRRSParams or Intrinsic
+        The linkage (or its exact dimensions).
 
     Returns
     -------
     Structure
-        The case, its closure polynomials (F of Eq. 24, or P, Q of Eqs. 21-22) and inequality.
+        The case, its closure polynomials (F of Eq. 24, or P, Q of Eqs. 21-22) over the link
+        scale, and the inequality.
 
     Examples
     --------
@@ -247,14 +292,15 @@ def structure(p: RRRSParams) -> Structure:
     >>> st.case, st.n_branches, st.identity
     ('a46=0', 2, True)
     """
-    t = Terms.of(p)
-    tiny = 4.0 * U * p.scale
-    zero46, zero68 = abs(p.a46) <= tiny, abs(p.a68) <= tiny
+    ip = p if isinstance(p, Intrinsic) else intrinsic(p)
+    t = Terms.of(ip)
+    tiny = 4.0 * U
+    zero46, zero68 = abs(t.a46.f) <= tiny, abs(t.a68.f) <= tiny
     s46zero = t.S46.zero()
     flags = []
-    if abs(p.a24) <= tiny and t.S24.zero():
+    if abs(t.a24.f) <= tiny and t.S24.zero():
         flags.append("coaxial-12")
-    if tiny >= p.R:
+    if tiny >= t.R.f:
         flags.append("R=0")
     P, Q = p_poly(t), q_poly(t)
     ineq: tuple[TrigPoly, Bounded] | None = None
@@ -265,9 +311,9 @@ def structure(p: RRRSParams) -> Structure:
     elif zero46 and s46zero:
         case, conds = "coaxial-23", (P, Q)
     elif zero46:
-        case, conds, ineq = "a46=0", (P,), (Q, t.a68 * t.S46)
+        case, conds, ineq = "a46=0", (P,), (Q, (t.a68 * t.S46).bounded())
     elif s46zero:
-        case, conds, ineq = "S46=0", (Q,), (P, 2 * t.a46 * t.a68)
+        case, conds, ineq = "S46=0", (Q,), (P, (2 * t.a46 * t.a68).bounded())
     else:
         case, conds = "generic", (_f_poly(t),)
-    return Structure(case, t, conds, ineq, p.phi if p.R > 0 else 0.0, tuple(flags))
+    return Structure(case, t, conds, ineq, ip.phi if t.R.f > tiny else 0.0, tuple(flags))

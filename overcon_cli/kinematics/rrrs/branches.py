@@ -13,9 +13,11 @@ makes its locked angle wander, while a genuine motion whose hinge turns by far l
 still counts. A free hinge angle (S centre on the axis of hinge 3, coaxial hinges 2 and 3) counts
 as locked.
 
-Joint ranges: on each arc a hinge angle is unwrapped and shifted by whole turns so that its
-minimum is in (-180, 180] (a hinge that turns through 180 deg ends above 180); over several arcs
-the range is the shortest arc of the circle holding them all (:func:`circular_hull`).
+Joint ranges are the extent of the motion traced: the shortest arc of the circle holding every
+angle a hinge takes on the branch (samples and fixed points, :func:`shortest_arc`), ``lo`` in
+(-180, 180] (an arc crossing 180 deg ends above 180), a full turn when the angles leave no gap
+wider than the largest step of the trace. Branches that trade places where they touch are not
+unwrapped across the exchange (that made 360 degrees of a 196 degree arc).
 """
 
 from __future__ import annotations
@@ -27,7 +29,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from overcon_cli.kinematics.rrrs.algebra import Structure, structure
 from overcon_cli.kinematics.rrrs.arcs import Arc, ClosureSet, branch_labels
 from overcon_cli.kinematics.rrrs.chain import branch_angles, solve_points
 from overcon_cli.kinematics.rrrs.params import (
@@ -49,23 +50,68 @@ from overcon_cli.kinematics.se3 import wrap_angle, wrap_pi
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
-__all__ = ["circular_hull", "locked_hinges", "trace_branch"]
+    from overcon_cli.kinematics.rrrs.algebra import Structure
+
+__all__ = ["circular_hull", "locked_hinges", "shortest_arc", "trace_branch"]
 
 
-def _unwrapped_range(x: FloatArray) -> tuple[float, float]:
-    """``[lo, hi]`` of the unwrapped angle, shifted by whole turns so that ``lo`` is in (-pi, pi]."""
-    y = np.unwrap(x)
-    lo, hi = float(y.min()), float(y.max())
-    shift = lo - wrap_angle(lo)
-    return lo - shift, hi - shift
+def _largest_step(x: FloatArray) -> float:
+    """The largest change of an angle between consecutive points of a trace, radians."""
+    return float(np.max(np.abs(wrap_pi(np.diff(x))))) if x.size > 1 else 0.0
+
+
+def shortest_arc(x: FloatArray, step: float | None = None) -> tuple[float, float]:
+    """``[lo, hi]`` (radians, ``lo`` in (-pi, pi]) of the shortest arc of the circle holding every
+    angle ``x``: the circle less its widest gap between sampled angles.
+
+    When no gap is wider than 1.5 times ``step`` (default: the largest change between consecutive
+    angles of ``x``, in the order traced) the angles go round: a full turn ``[lo, lo + 2 pi]``.
+
+    Parameters
+    ----------
+    x : ndarray
+        The angles a hinge takes, radians, in the order traced.
+    step : float, optional
+        The largest change between consecutive angles of the trace(s).
+
+    Returns
+    -------
+    (float, float)
+        The arc.
+
+    Examples
+    --------
+    >>> [round(float(np.degrees(v)), 6) for v in shortest_arc(np.radians([170.0, 180.0, -170.0]))]
+    [170.0, 190.0]
+    >>> [round(float(np.degrees(v)), 6) for v in shortest_arc(np.radians(np.arange(0.0, 360.0, 10.0)))]
+    [0.0, 360.0]
+    """
+    y = np.sort(np.mod(np.asarray(x, dtype=float), TWO_PI))
+    gaps = np.diff(np.concatenate([y, [y[0] + TWO_PI]]))
+    k = int(np.argmax(gaps))
+    lo = wrap_angle(float(y[(k + 1) % y.size]))
+    width = TWO_PI - float(gaps[k])
+    step = _largest_step(np.asarray(x, dtype=float)) if step is None else step
+    if step > 0.0 and gaps[k] <= 1.5 * step:
+        lo = wrap_angle(float(y[0]))
+        return lo, lo + TWO_PI
+    return lo, lo + width
 
 
 @dataclass(frozen=True)
 class _ArcTrace:
     arc: Arc
     certified: bool
+    angles: dict[str, FloatArray]  # the hinge angles traced, in order along the arc
     ranges: dict[str, tuple[float, float]]
     noise: dict[str, float]
+
+
+def _ranges(arc: Arc, angles: Mapping[str, FloatArray]) -> dict[str, tuple[float, float]]:
+    lo13 = arc.start if not arc.full else -math.pi
+    out = {"alpha13": (lo13, lo13 + arc.length)}
+    out.update({k: shortest_arc(v) for k, v in angles.items()})
+    return out
 
 
 def _jiggled(p: RRRSParams, i: int) -> RRRSParams:
@@ -88,18 +134,12 @@ def _data_noise(
 ) -> dict[str, float]:
     """Largest change of the hinge angles ``keys`` at ``pts`` over the perturbed copies of ``p``."""
     noise = dict.fromkeys(keys, 0.0)
-    used = 0
-    for i in range(JIGGLES):
-        q = _jiggled(p, i)
-        sq = structure(q)
-        if sq.case != st.case:
-            continue
-        used += 1
-        b35, b57 = branch_angles(q, pts, labels, sq)
+    for i in range(JIGGLES):  # the closed form of p serves its copies (the case cannot change)
+        b35, b57 = branch_angles(_jiggled(p, i), pts, labels, st)
         for k, a, b in (("alpha35", a35, b35), ("alpha57", a57, b57)):
             if k in noise:
                 noise[k] = max(noise[k], float(np.max(np.abs(wrap_pi(b - a)))))
-    return noise if used else dict.fromkeys(keys, math.inf)
+    return noise
 
 
 def _trace_arc(
@@ -109,49 +149,32 @@ def _trace_arc(
     k: int,
     arc: Arc,
     theta: FloatArray,
-    tol: float,
+    cert_tol: float,
     at_samples: tuple[FloatArray, FloatArray, FloatArray],
 ) -> _ArcTrace:
-    """Certify an arc at its samples and 62 fixed interior points; ranges and data noise there."""
+    """Certify an arc at its fixed interior points; the hinge angles traced (samples and fixed
+    points, in order along the arc), their ranges and data noise."""
     inside = arc.contains(theta)
     extra = arc.interior()
     if not arc.full:
         extra = np.concatenate([[arc.start], extra, [arc.start + arc.length]])
     e35, e57, eres = solve_points(p, extra, branch_labels(cs, k, extra), st)
-    lo13 = arc.start if not arc.full else -math.pi
-    if arc.full:  # samples and extra points are each in order from -pi: merge them in O(n)
-        where = np.searchsorted(theta, extra)
-        pts = np.insert(theta, where, extra)
-        a35 = np.insert(at_samples[0], where, e35)
-        a57 = np.insert(at_samples[1], where, e57)
-        cert_ok = bool(np.all(at_samples[2] <= tol) and np.all(eres <= tol))
-        ranges = {
-            "alpha13": (lo13, lo13 + arc.length),
-            "alpha35": _unwrapped_range(a35),
-            "alpha57": _unwrapped_range(a57),
-        }
-    else:
-        pts = np.concatenate([theta[inside], extra])
-        a35 = np.concatenate([at_samples[0][inside], e35])
-        a57 = np.concatenate([at_samples[1][inside], e57])
-        res = np.concatenate([at_samples[2][inside], eres])
-        cert = np.ones(pts.size, dtype=bool)
-        off = np.mod(pts - arc.start, TWO_PI)
-        n_in = int(inside.sum())  # the ends are branch points: first and last, not certified
-        off[n_in] = 0.0
-        off[-1] = arc.length
-        cert[[n_in, pts.size - 1]] = False
-        order = np.argsort(off, kind="stable")
-        pts, a35, a57, res, cert = pts[order], a35[order], a57[order], res[order], cert[order]
-        cert_ok = bool(np.all(res[cert] <= tol))
-        ranges = {
-            "alpha13": (lo13, lo13 + arc.length),
-            "alpha35": _unwrapped_range(a35),
-            "alpha57": _unwrapped_range(a57),
-        }
+    # the ends of a partial arc are branch points: not certified
+    cert_ok = bool(np.all((eres if arc.full else eres[1:-1]) <= cert_tol))
+    pts = np.concatenate([theta[inside], extra])
+    a35 = np.concatenate([at_samples[0][inside], e35])
+    a57 = np.concatenate([at_samples[1][inside], e57])
+    off = np.mod(pts - arc.start, TWO_PI)  # in order along the arc (alpha13 = pi is -pi: the start)
+    if not arc.full:
+        n_in = int(inside.sum())
+        off[n_in], off[-1] = 0.0, arc.length
+    order = np.argsort(off, kind="stable")
+    pts, a35, a57 = pts[order], a35[order], a57[order]
+    angles = {"alpha35": a35, "alpha57": a57}
+    ranges = _ranges(arc, angles)
     small = [key for key in ("alpha35", "alpha57") if LOCK_FLOOR < ranges[key][1] - ranges[key][0] < SUSPECT]
     noise = _data_noise(p, st, pts, branch_labels(cs, k, pts), a35, a57, small) if small else {}
-    return _ArcTrace(arc, cert_ok, ranges, noise)
+    return _ArcTrace(arc, cert_ok, angles, ranges, noise)
 
 
 def locked_hinges(
@@ -216,14 +239,17 @@ def _branch_label(st: Structure, k: int, cs: ClosureSet) -> str:
 
 
 def _merge_ranges(traces: Sequence[_ArcTrace]) -> dict[str, list[float]]:
-    """Per angle, the shortest arc of the circle that holds every interval's range (degrees)."""
-    keys = dict.fromkeys(k for tr in traces for k in tr.ranges)
-    return {
-        key: circular_hull(
-            [(math.degrees(lo), math.degrees(hi)) for tr in traces for lo, hi in [tr.ranges[key]]]
-        )
-        for key in keys
-    }
+    """The joint ranges of a branch, degrees: alpha13 the shortest arc holding its intervals of
+    motion, alpha35 and alpha57 the shortest arc holding every angle traced on the branch."""
+    if not traces:
+        return {}
+    lo13 = [(math.degrees(lo), math.degrees(hi)) for tr in traces for lo, hi in [tr.ranges["alpha13"]]]
+    out = {"alpha13": circular_hull(lo13)}
+    for key in ("alpha35", "alpha57"):
+        step = max(_largest_step(tr.angles[key]) for tr in traces)
+        lo, hi = shortest_arc(np.concatenate([tr.angles[key] for tr in traces]), step)
+        out[key] = [math.degrees(lo), math.degrees(hi)]
+    return out
 
 
 def circular_hull(ranges: Sequence[tuple[float, float]]) -> list[float]:
@@ -261,7 +287,7 @@ def circular_hull(ranges: Sequence[tuple[float, float]]) -> list[float]:
 
 
 def trace_branch(
-    p: RRRSParams, st: Structure, cs: ClosureSet, k: int, theta: FloatArray, tol: float
+    p: RRRSParams, st: Structure, cs: ClosureSet, k: int, theta: FloatArray, tol: float, cert_tol: float
 ) -> tuple[Branch, list[str]]:
     """Follow branch ``k`` over the samples ``theta`` and certify its arcs of motion.
 
@@ -278,7 +304,11 @@ def trace_branch(
     theta : ndarray
         Sample inputs alpha13, radians, increasing.
     tol : float
-        Certification tolerance of the residual, relative to the link scale.
+        Tolerance of the residual at the samples (which are reported ``closed``), relative to
+        the link scale.
+    cert_tol : float
+        Tolerance that certifies an arc of motion at its fixed points (it decides the verdict, so
+        it never depends on ``tol``).
 
     Returns
     -------
@@ -292,17 +322,24 @@ def trace_branch(
     in_set = np.zeros(theta.size, dtype=bool)
     for arc in cs.arcs:
         in_set |= arc.contains(theta)
-    closed = in_set & (res <= tol)
     notes: list[str] = []
-    traces = [_trace_arc(p, st, cs, k, arc, theta, tol, at) for arc in cs.arcs if arc.length > LOCK_FLOOR]
-    if not all(tr.certified for tr in traces) or bool(np.any(in_set & ~closed)):
+    traces = [
+        _trace_arc(p, st, cs, k, arc, theta, cert_tol, at) for arc in cs.arcs if arc.length > LOCK_FLOOR
+    ]
+    if not all(tr.certified for tr in traces):
         notes.append(
-            f"branch {k}: closure not certified at {int(np.sum(in_set & ~closed))} samples of "
-            "the algebraic closure set; motion taken from runs of certified samples"
+            f"branch {k}: the algebraic closure set does not close at its fixed certification points; "
+            "motion taken from runs of certified samples"
         )
-        traces = [_trace_arc(p, st, cs, k, a, theta, tol, at) for a in _runs(closed, theta)]
-        traces = [tr for tr in traces if tr.certified and tr.arc.length > LOCK_FLOOR]
-        closed &= np.any([tr.arc.contains(theta) for tr in traces], axis=0) if traces else False
+        runs = _runs(in_set & (res <= cert_tol), theta)
+        traces = [tr for a in runs if (tr := _trace_arc(p, st, cs, k, a, theta, cert_tol, at)).certified]
+        traces = [tr for tr in traces if tr.arc.length > LOCK_FLOOR]
+    moving = (
+        np.any([tr.arc.contains(theta) for tr in traces], axis=0) if traces else np.zeros(theta.size, bool)
+    )
+    closed = moving & (res <= tol)
+    if np.any(moving & ~closed):
+        notes.append(f"branch {k}: {int(np.sum(moving & ~closed))} samples of the motion above the tolerance")
     per_arc = [locked_hinges(st, tr.ranges, tr.noise) for tr in traces]
     genuine = any(not lk for lk in per_arc)
     locked = () if genuine else tuple(dict.fromkeys(x for lk in per_arc for x in lk))

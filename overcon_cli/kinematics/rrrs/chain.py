@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from overcon_cli.kinematics.rrrs.algebra import Structure, p_poly, q_poly, structure
+from overcon_cli.kinematics.rrrs.algebra import Structure, structure
 from overcon_cli.kinematics.rrrs.params import (
     AMBIGUOUS,
     GN_STEPS,
@@ -186,10 +186,16 @@ def perp_norm(g: Geo, v: Vec) -> FloatArray:
 def _closed_form57(
     p: RRRSParams, st: Structure, g: Geo, labels: NDArray[np.int_], al: FloatArray, be: FloatArray
 ) -> list[FloatArray]:
-    """alpha57 from Eqs. (21)-(22); ``labels`` picks the +root (0) or -root (1) where there are two."""
-    t = st.terms
-    P = t.r3.v - 2 * p.a35 * g.s24 * al - 2 * p.a24 * be
-    Q = g.s24 * al + t.r4.v
+    """alpha57 from Eqs. (21)-(22); ``labels`` picks the +root (0) or -root (1) where there are two.
+
+    ``P`` and ``Q`` are evaluated from ``p``'s own floats (the case and the conditioning of the
+    two equations come from ``st``, scale-free).
+    """
+    h = p.h
+    r3 = p.R**2 + h * h + p.a24**2 + p.a35**2 - p.a46**2 - p.a57**2 - p.a68**2 - 2 * p.a35 * h * g.c24
+    r4 = g.c24 * h - p.a57 * g.c46 - p.a35
+    P = r3 - 2 * p.a35 * g.s24 * al - 2 * p.a24 * be
+    Q = g.s24 * al + r4
     sign = np.where(labels == 0, 1.0, -1.0)
     if st.case in ("a68=0", "coaxial-23"):
         return [np.zeros_like(al)]
@@ -201,9 +207,7 @@ def _closed_form57(
         return [np.asarray(np.arctan2(sign * np.sqrt(1.0 - c * c), c))]
     c = P / (2 * p.a46 * p.a68)
     s = Q / (p.a68 * g.s46)
-    pp, qq = p_poly(t), q_poly(t)
-    err_c = (pp.c0.e + pp.c1.e + pp.s1.e) / abs(2 * p.a46 * p.a68)
-    err_s = (qq.c0.e + qq.s1.e) / abs(p.a68 * g.s46)
+    err_c, err_s = st.conditioning
     if max(err_c, err_s) <= AMBIGUOUS:
         return [np.asarray(np.arctan2(s, c))]
     # one of Eqs. (21), (22) is ill-conditioned (a small link or twist): take the angle from the

@@ -44,35 +44,34 @@ alpha57 has two branches ``C57 = +-sqrt(1 - S57^2)`` (``S57 = +-sqrt(1 - C57^2)`
 
 Decision rule
 -------------
+0. *Frame-free data.* Everything below is computed from the exact frame-free dimensions of the
+   file's numbers (:mod:`~overcon_cli.kinematics.rrrs.intrinsic`) over the link scale: an exact
+   shift of ``a13`` and ``zc``, an exact scaling or a turn about hinge 1 changes nothing but the
+   azimuth the inputs are reported in.
 1. *Algebra.* The identity "closes on an interval" is decided on the trigonometric coefficients
-   of the relevant polynomial (F, P or Q, and P and Q where alpha57 is free): a coefficient counts
-   as zero when ``|c| <= IDENTITY_FACTOR * err(c)``, ``err`` a first-order bound of the rounding
-   of the data (half an ulp of every input, including ``a13`` and ``zc`` separately) and of the
-   arithmetic. The bound is scale-free and covers a frame shift (margins.py: exact members use
-   <= 0.6 % of the threshold; 1e-9 off a family exceeds it 7e3-6e4 times, still 70 times after
-   a 1000 L frame shift).
-2. *Certification by forward kinematics.* Every sample (and 62 fixed points inside every interval,
-   so that the verdict does not depend on ``samples``) gets the closed-form root, refined by
-   :data:`GN_STEPS` Gauss-Newton steps on Eq. (8) wherever its residual is above the rounding
-   floor (where Eq. 21 or 22 is ill-conditioned, both signs of the other are tried and the one
-   that closes, or continues the previous point, is kept); it counts as closed only if the
-   residual of Eq. (8), from the unit vectors of Eq. (7)/(10), is
-   ``<= max(tol, 64 u M / scale) * scale`` (``u`` the unit round-off, ``M`` the sum of the
-   absolute inputs). Isolated assemblies of a rigid linkage are the roots of the polynomial
-   (with its extrema that vanish within the rounding band: tangential assemblies), refined by
-   Gauss-Newton on the full 3 x 3 system; roots a rounding band apart are one assembly.
-   Two-branch closed forms swap labels at interior tangencies, so that every branch is an
-   analytic curve, and the ends of the intervals are branch points where the motion passes from
-   one branch to the other.
+   of the relevant polynomial (F, P or Q, and P and Q where alpha57 is free), computed to 60
+   digits: a coefficient counts as zero when ``|c| <= IDENTITY_FACTOR * err(c)``, ``err`` a
+   first-order bound of what rounding every frame-free dimension by half an ulp can do to it.
+   A miss that changes the overconstraint by less than that is called mobile (the reason says
+   how deep inside the band it is); that is the limit of what the numbers of a file can say.
+2. *Certification by forward kinematics.* Every sample, and 62 fixed points inside every interval,
+   gets the closed-form root, refined by :data:`GN_STEPS` Gauss-Newton steps on Eq. (8) wherever
+   its residual is above the rounding floor (where Eq. 21 or 22 is ill-conditioned, both signs
+   of the other are tried and the one that closes, or continues the previous point, is kept).
+   An interval of motion is certified when the residual of Eq. (8), from the unit vectors of
+   Eq. (7)/(10), is ``<= max(DEFAULT_TOL, 64 u M) * scale`` at its fixed points (``u`` the unit
+   round-off, ``M`` the sum of the frame-free dimensions over the scale), so the verdict depends
+   neither on ``samples`` nor on ``tol``; ``tol`` says which samples are reported closed.
+   Isolated assemblies of a rigid linkage are the roots of the polynomial (with its extrema that
+   vanish within the rounding band: tangential assemblies), refined by Gauss-Newton on the full
+   3 x 3 system; roots a rounding band apart are one assembly. Two-branch closed forms swap
+   labels at interior tangencies, so that every branch is an analytic curve, and the ends of the
+   intervals are branch points where the motion passes from one branch to the other.
 3. *Genuine motion.* A branch moves genuinely on an interval of alpha13 when alpha35 and alpha57
-   both vary there. A hinge is locked when the unwrapped range of its angle over the interval is
-   ``<= LOCK_FLOOR`` rad, or, for a range below ``SUSPECT``, ``<= LOCK_FACTOR`` times its *data
-   noise*: the largest change of that angle along the interval when every input is perturbed by
-   ``JIGGLE`` units of round-off (``JIGGLES`` deterministic copies). So an exactly idle linkage
-   stays idle under scaling and frame shifts even where rounding makes its locked angle wander
-   (small links near a degenerate placement), while a genuine motion whose hinge turns by far less
-   than a degree still counts. A free hinge angle (S centre on the axis of hinge 3, coaxial
-   hinges 2 and 3) counts as locked.
+   both vary there (:mod:`~overcon_cli.kinematics.rrrs.branches`). A free hinge angle (S centre
+   on the axis of hinge 3, coaxial hinges 2 and 3) counts as locked.
+4. *How far from closing.* The closure gap (:mod:`~overcon_cli.kinematics.rrrs.gap`) is computed
+   for every linkage.
 
 >>> p = RRRSParams(0, 0, 0, 0, 0.5, 1.0, 1.0, 0.7, 1.0, 0.0, 0.5, name="bennett-spherical")
 >>> c = solve(p, samples=720)
@@ -83,6 +82,7 @@ Decision rule
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -90,11 +90,14 @@ from overcon_cli.kinematics.rrrs.algebra import structure
 from overcon_cli.kinematics.rrrs.arcs import closure_set
 from overcon_cli.kinematics.rrrs.assemblies import assemblies, distinct_inputs
 from overcon_cli.kinematics.rrrs.branches import trace_branch
+from overcon_cli.kinematics.rrrs.gap import closure_gap
+from overcon_cli.kinematics.rrrs.intrinsic import Intrinsic, intrinsic
 from overcon_cli.kinematics.rrrs.params import DEFAULT_TOL, RESIDUAL_FACTOR, FloatArray, RRRSParams, U
 from overcon_cli.kinematics.rrrs.result import Closure
 from overcon_cli.kinematics.rrrs.verdict import decide
+from overcon_cli.kinematics.se3 import wrap_angle
 
-__all__ = ["sample_grid", "solve", "tolerance"]
+__all__ = ["rounding_floor", "sample_grid", "solve", "tolerance"]
 
 
 def sample_grid(samples: int) -> FloatArray:
@@ -118,19 +121,44 @@ def sample_grid(samples: int) -> FloatArray:
     return np.asarray(math.pi * (2.0 * (np.arange(samples) + 1.0) / samples - 1.0))
 
 
+def rounding_floor(ip: Intrinsic) -> float:
+    """The rounding floor of a residual relative to the link scale: ``RESIDUAL_FACTOR * u * M``,
+    ``M`` the sum of the frame-free dimensions over the scale (a frame shift changes nothing).
+
+    Examples
+    --------
+    >>> from overcon_cli.kinematics.rrrs.intrinsic import intrinsic
+    >>> rounding_floor(intrinsic(RRRSParams(1e9, 1, 0, 0, 0, 0, 0, 0, 1, 0, 1e9))) < 1e-13
+    True
+    """
+    return RESIDUAL_FACTOR * U * ip.magnitude()
+
+
 def tolerance(p: RRRSParams, tol: float) -> float:
-    """The tolerance applied to the samples: ``max(tol, RESIDUAL_FACTOR * u * M / scale)``.
+    """The tolerance applied to the samples: ``max(tol, rounding_floor)``.
 
     Examples
     --------
     >>> tolerance(RRRSParams(0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0), 1e-9)
     1e-09
     """
-    return max(tol, RESIDUAL_FACTOR * U * p.magnitude / p.scale)
+    return max(tol, rounding_floor(intrinsic(p)))
+
+
+def _check_arguments(samples: object, tol: object) -> None:
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 3:
+        raise ValueError(f"samples must be an integer >= 3, got {samples!r}")
+    if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not math.isfinite(tol) or tol <= 0:
+        raise ValueError(f"tol must be finite and > 0, got {tol!r}")
 
 
 def solve(p: RRRSParams, samples: int = 3600, tol: float = DEFAULT_TOL) -> Closure:
     """Classify the loop closure of an RRRS linkage and follow every assembly branch.
+
+    The verdict, families, intervals of motion and assemblies depend only on the exact frame-free
+    dimensions of ``p`` (see :mod:`~overcon_cli.kinematics.rrrs.intrinsic`): an exact shift of
+    ``a13`` and ``zc`` together or an exact scaling changes none of them, a turn of the S centre
+    about hinge 1 turns the inputs alpha13 with it.
 
     Parameters
     ----------
@@ -140,35 +168,43 @@ def solve(p: RRRSParams, samples: int = 3600, tol: float = DEFAULT_TOL) -> Closu
         Number of equally spaced alpha13 in (-180, 180] at which the branches are reported
         (the verdict does not depend on it).
     tol : float
-        Certification tolerance of the residual of Eq. (8), relative to ``p.scale``; the
-        rounding floor ``RESIDUAL_FACTOR * u * M / scale`` is applied when larger. Finite, > 0.
+        Certification tolerance of the *samples*: a sample of the motion counts as closed when its
+        residual of Eq. (8) is at most ``max(tol, rounding floor)`` of the link scale. It never
+        changes the verdict, which is certified at ``max(DEFAULT_TOL, rounding floor)``. Finite, > 0.
 
     Returns
     -------
     Closure
-        The verdict with its reason, the branches over the samples and the isolated assemblies.
+        The verdict with its reason, the branches over the samples, the isolated assemblies and
+        the closure gap.
 
     Raises
     ------
     ValueError
         If ``samples < 3`` or ``tol`` is not finite and > 0.
     """
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 3:
-        raise ValueError(f"samples must be an integer >= 3, got {samples!r}")
-    if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not math.isfinite(tol) or tol <= 0:
-        raise ValueError(f"tol must be finite and > 0, got {tol!r}")
-    st = structure(p)
+    _check_arguments(samples, tol)
+    ip = intrinsic(p)
+    st = structure(ip)
+    st0 = replace(st, phi=0.0)  # the same polynomials; inputs psi = alpha13 - phi
+    q = ip.kinematic(p.name)  # link scale 1, a13 = 0: what the floats are computed on
+    q0 = ip.kinematic(p.name, turned=False)  # the same at azimuth 0: isolated closures and the gap
     theta = sample_grid(int(samples))
-    tol_used = tolerance(p, float(tol))
+    floor = rounding_floor(ip)
+    tol_used, cert_tol = max(float(tol), floor), max(DEFAULT_TOL, floor)
     cs = closure_set(st)
-    traced = [trace_branch(p, st, cs, k, theta, tol_used) for k in range(st.n_branches)]
+    traced = [trace_branch(q, st, cs, k, theta, tol_used, cert_tol) for k in range(st.n_branches)]
     branches = tuple(b for b, _ in traced)
-    notes = tuple(n for _, ns in traced for n in ns)
     moving = any(b.motion for b in branches)
-    found = [] if moving else assemblies(p, st, cs, tol_used)
-    asm_deg = tuple((math.degrees(a[0]), math.degrees(a[1]), math.degrees(a[2])) for a in found)
+    found = [] if moving else assemblies(q0, st0, closure_set(st0), cert_tol)
+    asm_deg = tuple(
+        sorted(
+            (math.degrees(wrap_angle(a[0] + st.phi)), math.degrees(a[1]), math.degrees(a[2])) for a in found
+        )
+    )
     th_deg = distinct_inputs(sorted(a[0] for a in asm_deg))
-    verdict, reason = decide(p, st, branches, theta, found, th_deg)
+    verdict, reason = decide(q0, st0, branches, theta - st.phi, found, th_deg)
+    gap, gap_at = closure_gap(q0, st0)
     bp = tuple(math.degrees(x) for x in cs.branch_points) if moving and st.n_branches == 2 else ()
     return Closure(
         params=p,
@@ -184,5 +220,7 @@ def solve(p: RRRSParams, samples: int = 3600, tol: float = DEFAULT_TOL) -> Closu
         tol_used=tol_used,
         case=st.case,
         identity=st.identity,
-        notes=notes,
+        closure_gap=gap,
+        closure_gap_at_deg=math.degrees(wrap_angle(gap_at + st.phi)),
+        notes=tuple(n for _, ns in traced for n in ns),
     )

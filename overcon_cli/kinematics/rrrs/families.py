@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
+from fractions import Fraction
 
 from overcon_cli.kinematics.rrrs.params import RRRSParams
 from overcon_cli.model.errors import DomainError
@@ -72,6 +73,13 @@ def _place(
     )
 
 
+def _height(a13: float, h: float) -> float:
+    """The height the frame realises: with ``zc = a13 + h`` rounded to a float, ``zc - a13`` of
+    the decimals the two are written as (their ``repr``), as a float. The dimensions that depend on
+    ``h`` are computed from it, so a member stays exact however far ``a13`` moves the frame."""
+    return float(Fraction(repr(a13 + h)) - Fraction(repr(a13)))
+
+
 def _sd(deg: float) -> float:
     return math.sin(math.radians(deg))
 
@@ -88,17 +96,16 @@ def _bennett_spherical(v: Mapping[str, float]) -> RRRSParams:
     _need(v["a68"] > 0, "a68 must be > 0 (a68 = 0 puts the S centre on hinge 3: idle)")
     _need(not _is_zero(_sd(v["alpha24"])), "sin(alpha24) = 0 makes hinges 1 and 2 coaxial (idle)")
     _need(not _is_zero(_sd(v["alpha46"])), "sin(alpha46) = 0 makes hinges 2 and 3 coaxial (idle)")
-    r2 = v["a57"] ** 2 + v["a68"] ** 2 - v["h"] ** 2
+    h = _height(v["a13"], v["h"])
+    r2 = v["a57"] ** 2 + v["a68"] ** 2 - h**2
     _need(r2 > 0, "h^2 >= a57^2 + a68^2: the S centre would lie on hinge 1 (R = 0) or cannot be placed")
     R = math.sqrt(r2)
-    q0 = _cd(v["alpha24"]) * v["h"] - v["a57"] * _cd(v["alpha46"])
+    q0 = _cd(v["alpha24"]) * h - v["a57"] * _cd(v["alpha46"])
     _need(
         abs(q0) < v["a68"] * abs(_sd(v["alpha46"])) + abs(_sd(v["alpha24"])) * R,
         "|C24 h - a57 C46| >= a68 |S46| + |S24| R: Eq. (22) has no solution on an interval",
     )
-    return _place(
-        v["a13"], 0.0, 0.0, 0.0, v["a57"], v["a68"], v["alpha24"], v["alpha46"], R, v["h"], v["phi"]
-    )
+    return _place(v["a13"], 0.0, 0.0, 0.0, v["a57"], v["a68"], v["alpha24"], v["alpha46"], R, h, v["phi"])
 
 
 def _plano_spherical(v: Mapping[str, float]) -> RRRSParams:
@@ -113,11 +120,11 @@ def _plano_spherical(v: Mapping[str, float]) -> RRRSParams:
         "the longest link is not shorter than the sum of the "
         "other three: the four-bar a24, a46, a68, R cannot move",
     )
-    h = c24 * (v["a35"] + v["a57"] * c46)
+    h = _height(v["a13"], c24 * (v["a35"] + v["a57"] * c46))
     return _place(
         v["a13"],
         v["a24"],
-        v["a35"],
+        c24 * h - v["a57"] * c46,  # a35 again, from the height realised
         v["a46"],
         v["a57"],
         v["a68"],
@@ -135,17 +142,18 @@ def _harrisberger(v: Mapping[str, float]) -> RRRSParams:
     _need(v["a24"] > 0 and v["a68"] > 0, "a24 and a68 must be > 0")
     _need(v["a57"] != 0, "a57 = 0 puts the linkage in its coaxial (idle) placement")
     s24, s46 = (1.0 if v[k] > 0 else -1.0 for k in ("alpha24", "alpha46"))
+    h = _height(v["a13"], -v["a57"] * s24 * s46)
     return _place(
         v["a13"],
         v["a24"],
         0.0,
         v["a24"],
-        v["a57"],
+        -h * s24 * s46,
         v["a68"],
         v["alpha24"],
         v["alpha46"],
         v["a68"],
-        -v["a57"] * s24 * s46,
+        h,
         v["phi"],
     )
 
@@ -176,20 +184,11 @@ def _symmetric(v: Mapping[str, float]) -> RRRSParams:
         _is_zero(math.sin(math.radians(v["alpha24"] + al46))),
         "alpha46 must be 180 - alpha24 or -alpha24 (alpha46 = alpha24 is the idle placement)",
     )
-    cs = math.cos(math.radians(v["alpha24"] + al46))
+    sign = round(math.cos(math.radians(v["alpha24"] + al46)))
     _need(not (_is_zero(_cd(v["alpha24"])) and v["a57"] == 0), "alpha24 = 90 with a57 = 0 is idle")
+    h = _height(v["a13"], v["a57"] * sign)
     return _place(
-        v["a13"],
-        v["a24"],
-        0.0,
-        v["a24"],
-        v["a57"],
-        v["a68"],
-        v["alpha24"],
-        al46,
-        v["a68"],
-        v["a57"] * round(cs),
-        v["phi"],
+        v["a13"], v["a24"], 0.0, v["a24"], h * sign, v["a68"], v["alpha24"], al46, v["a68"], h, v["phi"]
     )
 
 
@@ -203,6 +202,9 @@ def _asymmetric(v: Mapping[str, float]) -> RRRSParams:
         s = v["a57"] / c24
     else:
         s = v["s"]
+    h = _height(v["a13"], s * c46)
+    if not _is_zero(c46):
+        s = h / c46  # the position on the Bennett axis that the realised height says
     a46 = v["a24"] * abs(s46 / s24)
     a68 = math.sqrt(v["a24"] ** 2 + (s * s24) ** 2)
     return _place(
@@ -215,7 +217,7 @@ def _asymmetric(v: Mapping[str, float]) -> RRRSParams:
         v["alpha24"],
         v["alpha46"],
         a46 * a68 / v["a24"],
-        s * c46,
+        h if not _is_zero(c46) else 0.0,
         v["phi"],
     )
 

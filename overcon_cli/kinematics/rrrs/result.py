@@ -55,7 +55,8 @@ class Branch:
         Intervals of alpha13 (degrees, within [-180, 180]) on which the branch closes.
     joint_ranges_deg : dict
         ``{"alpha13": [lo, hi], "alpha35": ..., "alpha57": ...}`` over the motion, degrees, ``lo``
-        in (-180, 180] (see :mod:`~overcon_cli.kinematics.rrrs.branches`).
+        in (-180, 180]: the shortest arc holding every angle the hinge takes on the branch (see
+        :mod:`~overcon_cli.kinematics.rrrs.branches`).
     interval_ranges_deg : tuple of dict
         The same per interval of the algebraic closure set (an interval crossing 180 deg is one).
     locked : tuple of str
@@ -144,6 +145,13 @@ class Closure:
         Closed form used (see :class:`~overcon_cli.kinematics.rrrs.algebra.Structure`).
     identity : bool
         Whether the overconstraint vanishes identically (within its error bound).
+    closure_gap : float
+        The largest, over the inputs the linkage has to run through, of the smallest residual of
+        Eq. (8), relative to the link scale: 0 within rounding when it closes on all of them, else
+        the joint play that would let it run through them
+        (:mod:`~overcon_cli.kinematics.rrrs.gap`).
+    closure_gap_at_deg : float
+        The input alpha13 where that largest residual is, degrees.
     notes : tuple of str
         Remarks on the certification (samples of the algebraic closure set that did not close).
     """
@@ -161,6 +169,8 @@ class Closure:
     tol_used: float = field(repr=False)
     case: Case
     identity: bool = field(repr=False)
+    closure_gap: float
+    closure_gap_at_deg: float = field(repr=False)
     notes: tuple[str, ...] = field(default=(), repr=False)
 
     def __repr__(self) -> str:
@@ -171,7 +181,7 @@ class Closure:
         )
         return (
             f"Closure(name={_short(self.params.name, 40)!r}, verdict={self.verdict!r}, "
-            f"case={self.case!r}, {where}, branches={len(self.branches)})"
+            f"case={self.case!r}, {where}, closure_gap={self.closure_gap:.3g}, branches={len(self.branches)})"
         )
 
     @property
@@ -224,6 +234,8 @@ class Closure:
             "assembly_deg": list(self.assembly_deg),
             "assemblies": [list(a) for a in self.assemblies],
             "branch_points_deg": list(self.branch_points_deg),
+            "closure_gap": self.closure_gap,
+            "closure_gap_at_deg": self.closure_gap_at_deg,
             "branches": [b.to_record() for b in self.branches],
             "notes": list(self.notes),
         }

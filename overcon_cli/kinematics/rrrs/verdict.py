@@ -1,8 +1,10 @@
 """The verdict of an RRRS closure and its one-line reason (mobile, idle, rigid or unassemblable).
 
-Mobile: some branch moves genuinely (every hinge varies on an arc of motion). Idle: it closes on
-an arc, but on every branch a hinge is locked or spins freely, or it closes only at isolated
-inputs where a hinge spins idly. Rigid: certified isolated assemblies. Unassemblable: none.
+Mobile: some branch moves genuinely (every hinge varies on an arc of motion); the reason says how
+deep inside the rounding band of its dimensions the overconstraint vanishes, since a miss that
+changes it by less than ``IDENTITY_FACTOR`` times that rounding cannot be told from a member.
+Idle: it closes on an arc, but on every branch a hinge is locked or spins freely, or it closes only
+at isolated inputs where a hinge spins idly. Rigid: certified isolated assemblies. Unassemblable: none.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from overcon_cli.kinematics.rrrs.chain import geo, perp_norm, target, unit_vectors, w_vector
-from overcon_cli.kinematics.rrrs.params import FloatArray, RRRSParams, U
+from overcon_cli.kinematics.rrrs.params import IDENTITY_FACTOR, FloatArray, RRRSParams, U
 
 if TYPE_CHECKING:
     from overcon_cli.kinematics.rrrs.algebra import Structure
@@ -81,6 +83,14 @@ def _idle_reason(p: RRRSParams, st: Structure, branches: Sequence[Branch], theta
     return "; ".join(dict.fromkeys(why)) or "closes on an interval with a hinge locked"
 
 
+def _within_rounding(st: Structure) -> str:
+    """What "closes identically" meant for this linkage: how deep in the rounding band it is."""
+    return (
+        f"the overconstraint vanishes to {st.margin:.2g} x the rounding of the dimensions (a miss below "
+        f"{IDENTITY_FACTOR:g} x cannot be told from an exact member)"
+    )
+
+
 def decide(
     p: RRRSParams,
     st: Structure,
@@ -115,9 +125,8 @@ def decide(
     """
     listed = ", ".join(f"{x:.6g}" for x in th_deg)
     if any(b.genuine for b in branches):
-        return "mobile", "every hinge moves on branch " + ", ".join(
-            f"'{b.label}'" for b in branches if b.genuine
-        )
+        moving = ", ".join(f"'{b.label}'" for b in branches if b.genuine)
+        return "mobile", f"every hinge moves on branch {moving}; {_within_rounding(st)}"
     if any(b.motion for b in branches):
         return "idle", _idle_reason(p, st, branches, theta)
     free = next((f for a in assemblies if (f := _free_at(p, st, a[0], a[2])) is not None), None)

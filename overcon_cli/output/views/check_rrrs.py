@@ -26,6 +26,7 @@ _CHECK_COLUMNS = [
     Column("name"),
     Column("verdict"),
     Column("max residual", justify="right"),
+    Column("closure gap", justify="right"),
     Column("motion (deg)"),
     Column("families / why", wrap="words"),
 ]
@@ -44,17 +45,18 @@ def add_check(writer: BatchWriter, r: CheckResult) -> None:
     rec = r.to_record()
     name = rec["file"]  # shown as in the record: valid Unicode, stdin as <stdin>
     if r.error:
-        row = [name, "", "error", "", "", r.error]
+        row = [name, "", "error", "", "", "", r.error]
         case = Case(name, "error", r.error, file=name)
     else:
         verdict = rec.get("verdict") or ("mobile" if rec["mobile"] else "not mobile")
-        res = rec["max_residual"]
+        res, gap = rec["max_residual"], rec.get("closure_gap")
         why = ", ".join(rec["families"]) if rec["mobile"] else (rec.get("reason") or "")
         row = [
             name,
             rec["name"] or "",
             verdict,
             f"{res:.2e}" if isinstance(res, float) else "",
+            f"{gap:.2e}" if isinstance(gap, float) and not rec["mobile"] else "",
             _motion(rec["motion"]),
             why or "-",
         ]
