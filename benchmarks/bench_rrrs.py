@@ -3,8 +3,9 @@
 The baseline solves Eq. (8) for (alpha35, alpha57) at each alpha13 with
 ``scipy.optimize.least_squares`` warm-started from the previous sample. ``solve`` does more per
 sample (closed form, Gauss-Newton refinement, forward-kinematics residual, 62 fixed certification
-points per interval, the algebraic decision), so its time per sample bounds the closed-form trace
-from above. Targets: >= 1000x per sample (aim 10 000x). Needs scipy (``pip install '.[bench]'``).
+points per interval, the exact frame-free algebra, the closure gap), so its time per sample bounds
+the closed-form trace from above. Every timed call gets a fresh copy of the linkage (no cache
+helps). Targets: >= 1000x per sample (aim 10 000x). Needs scipy (``pip install '.[bench]'``).
 
 Run: ``python benchmarks/bench_rrrs.py [--samples 200000] [--baseline-samples 1000]``.
 """
@@ -12,11 +13,12 @@ Run: ``python benchmarks/bench_rrrs.py [--samples 200000] [--baseline-samples 10
 from __future__ import annotations
 
 import argparse
-import functools
+import itertools
 import json
 import math
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -54,6 +56,12 @@ def baseline(p: RRRSParams, thetas: np.ndarray) -> float:
     return worst
 
 
+def _fresh(p: RRRSParams) -> Callable[[], RRRSParams]:
+    """Copies of ``p`` under new names: no cache of the closure sees the same linkage twice."""
+    counter = itertools.count()
+    return lambda: replace(p, name=f"{p.name}#{next(counter)}")
+
+
 def _time(fn: Callable[[], object], reps: int) -> float:
     best = math.inf
     for _ in range(reps):
@@ -71,9 +79,10 @@ def main() -> None:
     args = ap.parse_args()
     p = synthesize(load_catalog(), args.family)
     solve(p, samples=1000)  # warm up
+    fresh = _fresh(p)
     out: dict[str, Any] = {}
     for n in (3600, args.samples):
-        t = _time(functools.partial(solve, p, samples=n), 5)
+        t = _time(lambda n=n: solve(fresh(), samples=n), 5)
         out[f"solve_{n}"] = {"seconds": t, "ns_per_sample": t / n * 1e9}
     th = np.linspace(-np.pi, np.pi, args.baseline_samples, endpoint=False)
     t0 = time.perf_counter()
@@ -86,7 +95,8 @@ def main() -> None:
     out["verdict"] = c.verdict
     out["max_residual_solve"] = c.max_residual
     rigid = RRRSParams(0.3, 1.0, 0.0, 1.41, 0.6, 1.16, math.radians(40), math.radians(65), 1.42, 0.82, 0.77)
-    t = _time(lambda: solve(rigid, samples=args.samples), 3)  # every sample gets Gauss-Newton steps
+    fresh_rigid = _fresh(rigid)
+    t = _time(lambda: solve(fresh_rigid(), samples=args.samples), 3)  # every sample gets Gauss-Newton steps
     out["rigid_readme_example"] = {
         "ns_per_sample": t / args.samples * 1e9,
         "speedup": slow / (t / args.samples),

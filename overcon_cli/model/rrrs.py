@@ -236,8 +236,9 @@ class RRRSParams:
         Parameters
         ----------
         s : float
-            Shift added to ``a13`` and ``zc`` (rounded to floats: see ``overcon_cli.kinematics
-            .rrrs.exact`` for shifts that keep ``h`` digit for digit).
+            Shift added to ``a13`` and ``zc``. The sums are rounded to floats, so ``zc - a13`` may
+            change in its last digits (another linkage, for an exact check); shifting the decimal
+            text of a file keeps it digit for digit.
 
         Returns
         -------

@@ -13,7 +13,7 @@ polynomials decide closure.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import TYPE_CHECKING, Literal
 
 import numpy as np
@@ -168,7 +168,7 @@ def coefficients(p: RRRSParams) -> dict[str, float]:
     ip = intrinsic(p)
     L = pr.sqrt(ip.L2)
     dims = {"A": 2, "B": 3, "C": 3, "D": 2, "E": 4}
-    return {k: float(v.v * L ** dims[k]) for k, v in _abcde(Terms.of(ip)).items()}
+    return {k: float(v.v * L ** dims[k]) for k, v in _abcde(structure(ip).terms).items()}
 
 
 def overconstraint(p: RRRSParams, alpha13: FloatArray | float) -> FloatArray:
@@ -293,6 +293,11 @@ def structure(p: RRRSParams | Intrinsic) -> Structure:
     ('a46=0', 2, True)
     """
     ip = p if isinstance(p, Intrinsic) else intrinsic(p)
+    return _structure(ip)
+
+
+@lru_cache(maxsize=16)
+def _structure(ip: Intrinsic) -> Structure:
     t = Terms.of(ip)
     tiny = 4.0 * U
     zero46, zero68 = abs(t.a46.f) <= tiny, abs(t.a68.f) <= tiny

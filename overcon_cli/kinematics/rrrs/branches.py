@@ -14,10 +14,11 @@ still counts. A free hinge angle (S centre on the axis of hinge 3, coaxial hinge
 as locked.
 
 Joint ranges are the extent of the motion traced: the shortest arc of the circle holding every
-angle a hinge takes on the branch (samples and fixed points, :func:`shortest_arc`), ``lo`` in
-(-180, 180] (an arc crossing 180 deg ends above 180), a full turn when the angles leave no gap
-wider than the largest step of the trace. Branches that trade places where they touch are not
-unwrapped across the exchange (that made 360 degrees of a 196 degree arc).
+angle a hinge takes on the branch (samples and fixed points in order along the arc,
+:func:`shortest_arc`), ``lo`` in (-180, 180] (an arc crossing 180 deg ends above 180); over
+several arcs the shortest arc holding them all (:func:`circular_hull`). Branches that trade places
+at the end of a turn are not unwrapped across the exchange (that made 360 degrees of a 196 degree
+arc).
 """
 
 from __future__ import annotations
@@ -55,24 +56,26 @@ if TYPE_CHECKING:
 __all__ = ["circular_hull", "locked_hinges", "shortest_arc", "trace_branch"]
 
 
-def _largest_step(x: FloatArray) -> float:
-    """The largest change of an angle between consecutive points of a trace, radians."""
-    return float(np.max(np.abs(wrap_pi(np.diff(x))))) if x.size > 1 else 0.0
+CLOSING = math.pi / 2  #: a whole-turn trace whose last and first angles are closer than this is periodic
 
 
-def shortest_arc(x: FloatArray, step: float | None = None) -> tuple[float, float]:
+def shortest_arc(x: FloatArray, closed: bool = False) -> tuple[float, float]:
     """``[lo, hi]`` (radians, ``lo`` in (-pi, pi]) of the shortest arc of the circle holding every
-    angle ``x``: the circle less its widest gap between sampled angles.
+    angle ``x`` a hinge takes along a branch, in the order traced.
 
-    When no gap is wider than 1.5 times ``step`` (default: the largest change between consecutive
-    angles of ``x``, in the order traced) the angles go round: a full turn ``[lo, lo + 2 pi]``.
+    A branch is one analytic curve, so its trace holds exactly the angles between the smallest and
+    the largest of it unwrapped; a full turn when those are a turn apart. With ``closed`` (the
+    trace runs over a whole turn of the input) the step from the last angle back to the first
+    counts when it is below :data:`CLOSING` (a periodic motion); where two branches trade places
+    at the end of the turn it does not (unwrapping across that exchange is what made 360 degrees
+    of an arc of 196).
 
     Parameters
     ----------
     x : ndarray
-        The angles a hinge takes, radians, in the order traced.
-    step : float, optional
-        The largest change between consecutive angles of the trace(s).
+        The angles, radians, in the order traced.
+    closed : bool
+        The trace goes round a whole turn of the input.
 
     Returns
     -------
@@ -83,26 +86,27 @@ def shortest_arc(x: FloatArray, step: float | None = None) -> tuple[float, float
     --------
     >>> [round(float(np.degrees(v)), 6) for v in shortest_arc(np.radians([170.0, 180.0, -170.0]))]
     [170.0, 190.0]
-    >>> [round(float(np.degrees(v)), 6) for v in shortest_arc(np.radians(np.arange(0.0, 360.0, 10.0)))]
+    >>> [round(float(np.degrees(v)), 6) for v in shortest_arc(np.radians(np.arange(0.0, 360.0, 10.0)), True)]
     [0.0, 360.0]
+    >>> [round(float(np.degrees(v)), 6) for v in shortest_arc(np.radians(np.arange(0.0, 360.0, 10.0)))]
+    [0.0, 350.0]
     """
-    y = np.sort(np.mod(np.asarray(x, dtype=float), TWO_PI))
-    gaps = np.diff(np.concatenate([y, [y[0] + TWO_PI]]))
-    k = int(np.argmax(gaps))
-    lo = wrap_angle(float(y[(k + 1) % y.size]))
-    width = TWO_PI - float(gaps[k])
-    step = _largest_step(np.asarray(x, dtype=float)) if step is None else step
-    if step > 0.0 and gaps[k] <= 1.5 * step:
-        lo = wrap_angle(float(y[0]))
-        return lo, lo + TWO_PI
-    return lo, lo + width
+    x = np.asarray(x, dtype=float)
+    if x.size == 0:
+        return 0.0, 0.0
+    if closed and x.size > 1 and abs(wrap_angle(float(x[0] - x[-1]))) < CLOSING:
+        x = np.append(x, x[0])
+    y = np.unwrap(x)
+    lo, hi = float(y.min()), float(y.max())
+    width = hi - lo
+    start = wrap_angle(lo)
+    return start, start + (TWO_PI if width >= TWO_PI - 1e-12 else width)
 
 
 @dataclass(frozen=True)
 class _ArcTrace:
     arc: Arc
     certified: bool
-    angles: dict[str, FloatArray]  # the hinge angles traced, in order along the arc
     ranges: dict[str, tuple[float, float]]
     noise: dict[str, float]
 
@@ -110,7 +114,7 @@ class _ArcTrace:
 def _ranges(arc: Arc, angles: Mapping[str, FloatArray]) -> dict[str, tuple[float, float]]:
     lo13 = arc.start if not arc.full else -math.pi
     out = {"alpha13": (lo13, lo13 + arc.length)}
-    out.update({k: shortest_arc(v) for k, v in angles.items()})
+    out.update({k: shortest_arc(v, arc.full) for k, v in angles.items()})
     return out
 
 
@@ -161,20 +165,22 @@ def _trace_arc(
     e35, e57, eres = solve_points(p, extra, branch_labels(cs, k, extra), st)
     # the ends of a partial arc are branch points: not certified
     cert_ok = bool(np.all((eres if arc.full else eres[1:-1]) <= cert_tol))
-    pts = np.concatenate([theta[inside], extra])
-    a35 = np.concatenate([at_samples[0][inside], e35])
-    a57 = np.concatenate([at_samples[1][inside], e57])
-    off = np.mod(pts - arc.start, TWO_PI)  # in order along the arc (alpha13 = pi is -pi: the start)
+    idx = np.flatnonzero(inside)
+    off_s = np.mod(theta[idx] - arc.start, TWO_PI)  # in order along the arc (alpha13 = pi is -pi)
+    roll = int(np.argmin(off_s)) if idx.size else 0  # the samples are in order up to one wrap
+    idx, off_s = np.roll(idx, -roll), np.roll(off_s, -roll)
+    off_e = np.mod(extra - arc.start, TWO_PI)
     if not arc.full:
-        n_in = int(inside.sum())
-        off[n_in], off[-1] = 0.0, arc.length
-    order = np.argsort(off, kind="stable")
-    pts, a35, a57 = pts[order], a35[order], a57[order]
+        off_e[0], off_e[-1] = 0.0, arc.length
+    where = np.searchsorted(off_s, off_e, side="right")
+    pts = np.insert(theta[idx], where, extra)
+    a35 = np.insert(at_samples[0][idx], where, e35)
+    a57 = np.insert(at_samples[1][idx], where, e57)
     angles = {"alpha35": a35, "alpha57": a57}
     ranges = _ranges(arc, angles)
     small = [key for key in ("alpha35", "alpha57") if LOCK_FLOOR < ranges[key][1] - ranges[key][0] < SUSPECT]
     noise = _data_noise(p, st, pts, branch_labels(cs, k, pts), a35, a57, small) if small else {}
-    return _ArcTrace(arc, cert_ok, angles, ranges, noise)
+    return _ArcTrace(arc, cert_ok, ranges, noise)
 
 
 def locked_hinges(
@@ -239,17 +245,15 @@ def _branch_label(st: Structure, k: int, cs: ClosureSet) -> str:
 
 
 def _merge_ranges(traces: Sequence[_ArcTrace]) -> dict[str, list[float]]:
-    """The joint ranges of a branch, degrees: alpha13 the shortest arc holding its intervals of
-    motion, alpha35 and alpha57 the shortest arc holding every angle traced on the branch."""
-    if not traces:
-        return {}
-    lo13 = [(math.degrees(lo), math.degrees(hi)) for tr in traces for lo, hi in [tr.ranges["alpha13"]]]
-    out = {"alpha13": circular_hull(lo13)}
-    for key in ("alpha35", "alpha57"):
-        step = max(_largest_step(tr.angles[key]) for tr in traces)
-        lo, hi = shortest_arc(np.concatenate([tr.angles[key] for tr in traces]), step)
-        out[key] = [math.degrees(lo), math.degrees(hi)]
-    return out
+    """The joint ranges of a branch, degrees: per hinge the shortest arc of the circle holding the
+    arcs it traces on every interval of motion (the intervals themselves for alpha13)."""
+    keys = dict.fromkeys(k for tr in traces for k in tr.ranges)
+    return {
+        key: circular_hull(
+            [(math.degrees(lo), math.degrees(hi)) for tr in traces for lo, hi in [tr.ranges[key]]]
+        )
+        for key in keys
+    }
 
 
 def circular_hull(ranges: Sequence[tuple[float, float]]) -> list[float]:

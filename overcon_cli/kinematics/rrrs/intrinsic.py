@@ -24,6 +24,7 @@ import math
 from dataclasses import dataclass
 from decimal import Decimal
 from fractions import Fraction
+from functools import cached_property, lru_cache
 from typing import TYPE_CHECKING
 
 from overcon_cli.kinematics import precise as pr
@@ -37,7 +38,7 @@ __all__ = ["LINK_KEYS", "Intrinsic", "intrinsic"]
 LINK_KEYS: tuple[str, ...] = ("a24", "a35", "a46", "a57", "a68")  #: the frame-free lengths
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Intrinsic:
     """The frame-free dimensions of a linkage, exact, and their values divided by the link scale.
 
@@ -83,11 +84,15 @@ class Intrinsic:
         """``R / L``, 60 digits."""
         return pr.sqrt(self.R2 / self.L2)
 
-    def values(self) -> dict[str, Decimal]:
-        """``a24 .. a68, h, R, a13, zc`` over the link scale, 60 digits."""
+    @cached_property
+    def _values(self) -> dict[str, Decimal]:
         out = {k: self.unit(v) for k, v in self.links.items()}
         out.update(h=self.unit(self.h), R=self.unit_R(), a13=self.unit(self.a13), zc=self.unit(self.zc))
         return out
+
+    def values(self) -> dict[str, Decimal]:
+        """``a24 .. a68, h, R, a13, zc`` over the link scale, 60 digits."""
+        return dict(self._values)
 
     def data(self, *, normalize_signs: bool = False) -> dict[str, Precise]:
         """The dimensions over the link scale as data uncertain by half an ulp each, with the twists'
@@ -169,6 +174,9 @@ def _azimuth(x: Fraction, y: Fraction) -> float:
 def intrinsic(p: RRRSParams) -> Intrinsic:
     """The exact frame-free dimensions of ``p`` (from the decimal text of its numbers when known).
 
+    The last few are kept (the same linkage is asked for by the closure, its families and its
+    record); two linkages with the same floats but other decimal texts are told apart.
+
     Parameters
     ----------
     p : RRRSParams
@@ -185,6 +193,11 @@ def intrinsic(p: RRRSParams) -> Intrinsic:
     >>> ip.R2, ip.scale, round(ip.phi, 6)
     (Fraction(25, 1), 5.0, 0.927295)
     """
+    return _intrinsic(p, tuple(sorted(p.source.items())))
+
+
+@lru_cache(maxsize=16)
+def _intrinsic(p: RRRSParams, source: tuple[tuple[str, str], ...]) -> Intrinsic:
     links = {k: p.exact(k) for k in LINK_KEYS}
     a13, zc, xc, yc = p.exact("a13"), p.exact("zc"), p.exact("xc"), p.exact("yc")
     h, R2 = zc - a13, xc * xc + yc * yc
