@@ -209,10 +209,11 @@ def test_the_closure_gap_is_in_every_record_and_in_the_table_when_not_mobile(run
     mobile, stuck = json.loads(res.stdout)
     assert mobile["closure_gap"] < 1e-14 and stuck["closure_gap"] > 1e-3
     assert isinstance(stuck["closure_gap_at_deg"], float)
-    table = runner.invoke(cli, ["check-rrrs", good, rigid])
+    table = runner.invoke(cli, ["--format", "csv", "check-rrrs", good, rigid])
     assert table.exit_code == 1
-    assert f"{stuck['closure_gap']:.2e}" in table.stdout
-    assert f"{mobile['closure_gap']:.2e}" not in table.stdout
+    rows = table.stdout.splitlines()
+    assert f"closure gap {stuck['closure_gap']:.3g} of the link scale at alpha13 =" in rows[2]
+    assert "closure gap" not in rows[1]
 
 
 def test_a13_and_zc_far_from_the_linkage_are_read_and_checked(runner, tmp_path, cat):

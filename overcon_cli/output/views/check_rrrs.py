@@ -26,7 +26,6 @@ _CHECK_COLUMNS = [
     Column("name"),
     Column("verdict"),
     Column("max residual", justify="right"),
-    Column("closure gap", justify="right"),
     Column("motion (deg)"),
     Column("families / why", wrap="words"),
 ]
@@ -40,23 +39,30 @@ def check_writer(fmt: str, out: IO[str], samples: int, tol: float, run: dict[str
     )
 
 
+def _why_not(rec: dict[str, Any]) -> str:
+    """The reason of a verdict that is not mobile, with the closure gap: how far from moving."""
+    gap, at = rec.get("closure_gap"), rec.get("closure_gap_at_deg")
+    where = f" at alpha13 = {at:.4g} deg" if isinstance(at, float) else ""
+    extra = f"; closure gap {gap:.3g} of the link scale{where}" if isinstance(gap, float) else ""
+    return (rec.get("reason") or "") + extra
+
+
 def add_check(writer: BatchWriter, r: CheckResult) -> None:
     """Write one ``check-rrrs`` result: record, table row, CI test case."""
     rec = r.to_record()
     name = rec["file"]  # shown as in the record: valid Unicode, stdin as <stdin>
     if r.error:
-        row = [name, "", "error", "", "", "", r.error]
+        row = [name, "", "error", "", "", r.error]
         case = Case(name, "error", r.error, file=name)
     else:
         verdict = rec.get("verdict") or ("mobile" if rec["mobile"] else "not mobile")
-        res, gap = rec["max_residual"], rec.get("closure_gap")
-        why = ", ".join(rec["families"]) if rec["mobile"] else (rec.get("reason") or "")
+        res = rec["max_residual"]
+        why = ", ".join(rec["families"]) if rec["mobile"] else _why_not(rec)
         row = [
             name,
             rec["name"] or "",
             verdict,
             f"{res:.2e}" if isinstance(res, float) else "",
-            f"{gap:.2e}" if isinstance(gap, float) and not rec["mobile"] else "",
             _motion(rec["motion"]),
             why or "-",
         ]
