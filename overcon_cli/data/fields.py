@@ -18,7 +18,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from overcon_cli.model.errors import OverconError, short_repr
+from overcon_cli.model.errors import short_repr
 
 __all__ = [
     "Field",
@@ -35,7 +35,7 @@ __all__ = [
     "type_name",
 ]
 
-Fail = Callable[[str | None, str], OverconError]
+Fail = Callable[[str | None, str], Exception]
 
 
 def type_name(typ: type | tuple[type, ...]) -> str:
@@ -51,7 +51,7 @@ class Fields:
     data : mapping
         The parsed entry.
     fail : callable
-        ``fail(key, reason) -> OverconError`` building the error to raise.
+        ``fail(key, reason) -> Exception`` building the error to raise.
     """
 
     def __init__(self, data: Mapping[str, Any], fail: Fail) -> None:
@@ -153,7 +153,7 @@ def read_fields(spec: Sequence[Field], data: Mapping[str, Any], known: Any, fail
     known : object
         Handed to every check.
     fail : callable
-        ``fail(key, reason) -> OverconError`` building the error to raise.
+        ``fail(key, reason) -> Exception`` building the error to raise.
 
     Returns
     -------
@@ -162,7 +162,7 @@ def read_fields(spec: Sequence[Field], data: Mapping[str, Any], known: Any, fail
 
     Raises
     ------
-    OverconError
+    Exception
         Built by ``fail`` for the first unknown key, missing key, wrong type or broken rule.
     """
     declared = [f.key for f in spec]

@@ -47,6 +47,7 @@ __all__ = [
     "certify_bonding",
     "certify_loop",
     "stable_hash",
+    "uncovered_reason",
 ]
 
 
@@ -319,13 +320,23 @@ def _measure_shape(loop: Loop, expected: int, seed: int, trials: int) -> Shape:
     return first
 
 
-def _uncovered_reason(loop: Loop, expected: int, cert: Certificate | None) -> str:
+def uncovered_reason(loop: Loop, expected: int, measured: int | None) -> str:
+    """Why a candidate no relation covers is not certified (with its ``measured`` mobility).
+
+    Examples
+    --------
+    >>> from overcon_cli.model.loop import Loop
+    >>> uncovered_reason(Loop.of(("L", 3), ("P", 4)), 2, None)
+    'L block of 3 joints: no relation of the catalog builds it'
+    >>> uncovered_reason(Loop.of(("L", 3), ("P", 4)), 2, 1).split("; ")[1]
+    'built from its printed conditions it measures mobility 1 = n - 6 (expected 2 = n - 5)'
+    """
     la = [bl for bl in loop.blocks if bl.kind not in ("P", "S")]
     what = ", ".join(f"{bl.kind} block of {bl.size} joints" for bl in la) or "these blocks"
     out = f"{what}: no relation of the catalog builds it"
-    if cert is None:
+    if measured is None:
         return out
-    m, n = cert.finite_mobility, loop.n
+    m, n = measured, loop.n
     return out + (
         f"; built from its printed conditions it measures mobility {m} = n - {n - m}"
         f" (expected {expected} = n - {n - expected})"
@@ -337,13 +348,8 @@ def _grounds(loop: Loop, shape: Shape, act: ActuationAnalysis | None) -> tuple[G
         return ()
     ee = loop.ee_link
     per = ee_dof_per_ground(kernel_samples(shape.points, shape.dirs, shape.configs), ee)
-    seen: set[int] = set()
     out = []
-    symmetries = [s for s in loop.symmetries() if s[ee] == ee]
-    for g in range(1, loop.n + 1):
-        if g == ee or g in seen:
-            continue
-        seen |= {s[g] for s in symmetries}
+    for g in loop.distinct_grounds():
         lg = legs(loop.n, ee, g)
         red = tuple(
             screw_rank(shape.points[[j - 1 for j in leg]], shape.dirs[[j - 1 for j in leg]]) < len(leg)
@@ -407,7 +413,7 @@ def certify_loop(
     covered = loop.junction != NO_RELATION or (structure and expected == 0)
     relation = loop.junction if loop.junction != NO_RELATION else None
     if not covered and not measure_uncovered:
-        reason = _uncovered_reason(loop, expected, None)
+        reason = uncovered_reason(loop, expected, None)
         return Certification(ident, None, False, reason, {}, {}, None, (), seed, trials)
     key = f"{_shape_key(loop)}|{expected}|{seed}|{trials}"
     if key not in shapes:
@@ -415,7 +421,13 @@ def certify_loop(
     shape = shapes[key]
     cert = shape.certificate
     certified = covered and cert.certified
-    reason = "" if certified else cert.reason if covered else _uncovered_reason(loop, expected, cert)
+    reason = (
+        ""
+        if certified
+        else cert.reason
+        if covered
+        else uncovered_reason(loop, expected, cert.finite_mobility)
+    )
     act = shape.actuation_analysis(expected) if certified and expected >= 1 else None
     grounds = _grounds(loop, shape, act) if certified else ()
     best = max((g.ee_dof for g in grounds), default=None)

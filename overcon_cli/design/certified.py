@@ -22,6 +22,8 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Literal
 
 from overcon_cli.data.cache import cache_for
+from overcon_cli.data.fields import Invalid
+from overcon_cli.design.cached import read_certification
 from overcon_cli.design.certification import Certification, Shape, certify_bonding
 from overcon_cli.design.certified_bonding import CertifiedBonding, Selection, lookup
 from overcon_cli.design.engine import cache_name
@@ -52,6 +54,11 @@ class CertifiedBondings:
         Certifications read from the cache; the others were computed.
     cache_written : bool
         False when the cache could not be written (the next run certifies again).
+    cache_refused : int
+        Cached certificates not believed (corrupt, or failing their schema or their witness
+        re-check) and certified afresh.
+    cache_problem : str or None
+        Why the cache file as a whole was not used (unreadable, nested too deeply, ...).
     """
 
     enumeration: Enumeration = field(repr=False)
@@ -59,6 +66,8 @@ class CertifiedBondings:
     cache_path: str | None = None
     cache_hits: int = 0
     cache_written: bool = True
+    cache_refused: int = 0
+    cache_problem: str | None = None
 
     def __repr__(self) -> str:
         ms = self.enumeration.mobilities
@@ -198,6 +207,10 @@ class CertifiedBondings:
         if self.cache_path is None:
             return f"{fresh} certified afresh (cache off)"
         note = f"{self.cache_hits} read from the cache {self.cache_path}, {fresh} certified afresh"
+        if self.cache_problem is not None:
+            note += f" (the cache file was not used: {self.cache_problem})"
+        if self.cache_refused:
+            note += f" ({self.cache_refused} cached certificate(s) failed their check and were recomputed)"
         return note + ("" if self.cache_written else "; cannot write it")
 
     def listed(self, include_uncertified: bool = False) -> list[Bonding]:
@@ -266,6 +279,10 @@ def certify_all(
 ) -> CertifiedBondings:
     """Certify every candidate of ``res`` (results cached on disk per catalog and engine).
 
+    A cached certificate is used only when it passes
+    :func:`~overcon_cli.design.cached.read_certification` (its schema, and its witness
+    re-checked); any other is certified afresh and replaced in the cache.
+
     ``measure_uncovered`` also builds the candidates no relation covers from their printed
     conditions, to say what mobility they have instead.
 
@@ -298,15 +315,16 @@ def certify_all(
         hit = cache.get(key)
         if hit is not None:
             try:
-                out[b.id] = Certification.from_record(hit)
+                out[b.id] = read_certification(hit, b, seed=seed, trials=trials)
                 hits += 1
                 continue
-            except (KeyError, TypeError, ValueError, IndexError):
-                pass
+            except Invalid:
+                cache.refuse(key)
         c = certify_bonding(b, seed, trials, shapes, measure_uncovered)
         cache.put(key, c.to_record())
         out[b.id] = c
         if progress is not None:
             progress()
     saved = cache.save()
-    return CertifiedBondings(res, out, None if cache.path is None else str(cache.path), hits, saved)
+    path = None if cache.path is None else str(cache.path)
+    return CertifiedBondings(res, out, path, hits, saved, cache.dropped, cache.problem)

@@ -26,6 +26,7 @@ __all__ = [
     "rank_and_kernel",
     "scaled_twists",
     "screw_rank",
+    "twist_bracket",
     "twists",
 ]
 
@@ -53,6 +54,21 @@ def twists(pts: Array, dirs: Array) -> Array:
     [[0.0, 0.0, 1.0, 0.0, -1.0, 0.0]]
     """
     return np.hstack([dirs, cross(pts, dirs)])
+
+
+def twist_bracket(a: Array, b: Array) -> Array:
+    """The Lie bracket ``[a, b] = (wa x wb, wa x vb - wb x va)`` of twists ``(w, v)`` (last axis).
+
+    The leading shapes broadcast, so ``twist_bracket(xis[:, None], xis[None])`` is every pair.
+
+    Examples
+    --------
+    >>> x, y = np.array([1.0, 0, 0, 0, 0, 0]), np.array([0.0, 1, 0, 0, 0, 0])
+    >>> twist_bracket(x, y).tolist()   # two rotations about the x and y axes: a rotation about z
+    [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
+    """
+    wa, va, wb, vb = a[..., :3], a[..., 3:], b[..., :3], b[..., 3:]
+    return np.concatenate([cross(wa, wb), cross(wa, vb) - cross(wb, va)], axis=-1)
 
 
 def screw_rank(pts: Array, dirs: Array) -> int:

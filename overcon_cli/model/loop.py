@@ -154,7 +154,7 @@ class Loop:
             j += size
         return cls(tuple(blocks), ee_link=ee_link, junction=junction)
 
-    @property
+    @cached_property
     def n(self) -> int:
         """Number of joints (and of links)."""
         return sum(b.size for b in self.blocks)
@@ -297,6 +297,35 @@ class Loop:
                 ):
                     out.append({link: g(link) for link in range(1, n + 1)})
         return out
+
+    @cached_property
+    def _distinct_grounds(self) -> tuple[int, ...]:
+        ee = self.ee_link
+        if ee is None:
+            return ()
+        symmetries = [s for s in self.symmetries() if s[ee] == ee]
+        seen: set[int] = set()
+        out = []
+        for g in range(1, self.n + 1):
+            if g != ee and g not in seen:
+                seen |= {s[g] for s in symmetries}
+                out.append(g)
+        return tuple(out)
+
+    def distinct_grounds(self) -> tuple[int, ...]:
+        """The ground links that differ up to the symmetries keeping the ee link, lowest first.
+
+        Returns
+        -------
+        tuple of int
+            The lowest link of each orbit, the ee link excluded (empty without an ee link).
+
+        Examples
+        --------
+        >>> Loop.of(("P", 3), ("P", 3), ee_link=6).distinct_grounds()  # the mirror through link 6
+        (1, 2, 3)
+        """
+        return self._distinct_grounds
 
     def with_ground(self, ground_link: int | None) -> Loop:
         """The same loop with a ground link chosen.
