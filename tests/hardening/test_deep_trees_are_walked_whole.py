@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
+import subprocess
 import sys
 from pathlib import Path
 
@@ -45,8 +47,11 @@ def _deep_tree(root: Path) -> list[str]:
 
 
 def _remove_deep(root: Path) -> None:
-    """Remove the tree level by level, moving the one below up (``shutil.rmtree``, and so the
-    clean-up of pytest's temporary directories, recurses)."""
+    """Remove the tree (``shutil.rmtree``, and so the clean-up of pytest's temporary directories,
+    recurses): with ``rm -rf``, which walks without recursion, else level by level, moving the
+    level below up."""
+    if shutil.which("rm") and subprocess.run(["rm", "-rf", str(root)], check=False).returncode == 0:
+        return
     top = root / "d"
     while top.is_dir():
         if (top / "d").is_dir():
@@ -61,21 +66,23 @@ def _remove_deep(root: Path) -> None:
     root.rmdir()
 
 
-@pytest.fixture
-def deep(tmp_path):
-    paths = _deep_tree(tmp_path / "deep")
-    yield paths
-    _remove_deep(tmp_path / "deep")
+@pytest.fixture(scope="module")
+def deep(tmp_path_factory):
+    root = tmp_path_factory.mktemp("deep-tree")
+    paths = _deep_tree(root / "deep")
+    yield root, paths
+    _remove_deep(root / "deep")
 
 
-def test_a_tree_deeper_than_the_recursion_limit_is_walked_whole(tmp_path, deep):
+def test_a_tree_deeper_than_the_recursion_limit_is_walked_whole(deep):
+    root, paths = deep
     assert sys.getrecursionlimit() < DEPTH
-    assert list(expand_inputs([str(tmp_path / "deep")], recursive=True)) == [(p, None) for p in deep]
+    assert list(expand_inputs([str(root / "deep")], recursive=True)) == [(p, None) for p in paths]
 
 
-def test_check_rrrs_checks_every_file_of_a_deep_tree(runner, tmp_path, monkeypatch, deep):
+def test_check_rrrs_checks_every_file_of_a_deep_tree(runner, monkeypatch, deep):
+    tmp_path, paths = deep
     monkeypatch.chdir(tmp_path)
-    paths = deep
     res = runner.invoke(cli, ["--format", "json", "check-rrrs", "--samples", "360", "-r", "deep"])
     assert res.exit_code == 0, res.stderr[-300:]
     recs = json.loads(res.stdout)

@@ -199,3 +199,22 @@ def test_xml_text_is_text_every_xml_reader_takes(text):
     (comment,) = [n for n in doc.documentElement.childNodes if n.nodeType == n.COMMENT_NODE]
     assert comment.data == f" {xml_comment(text)} "
     assert xml_text(xml_text(text)) == xml_text(text)
+
+
+@pytest.mark.parametrize("dims", [1, 2, 3])
+def test_a_sweep_map_of_hostile_keys_is_a_well_formed_svg(cat, tmp_path, dims):
+    """The map's title and axes name the family and its keys (catalog text): drawn as typed."""
+    pytest.importorskip("matplotlib")
+    from dataclasses import replace
+
+    import numpy as np
+
+    from overcon_cli.design.sweep import make_spec
+    from overcon_cli.output.sweep_view import plot_map
+
+    varies = ["alpha46=-170:170:3", "h=-1.2:1.2:2", "alpha24=10:20:2"][:dims]
+    spec = make_spec(cat, "bennett-spherical", varies, samples=36)
+    hostile = [replace(v, key=f"$x^$ {v.key} \x1b]0;x\x07 --\ufffe") for v in spec.varies]
+    spec = replace(spec, family="$\\frac{$ \x01 -->", varies=tuple(hostile))
+    plot_map(spec, np.zeros(spec.size, dtype=np.uint8), {"full-turn": spec.size}, tmp_path / "m.svg")
+    xml.dom.minidom.parse(str(tmp_path / "m.svg"))
