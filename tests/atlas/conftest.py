@@ -72,6 +72,11 @@ class Watched:
     page: object
     errors: list[str] = field(default_factory=list)
     failed: list[str] = field(default_factory=list)
+    requests: list[str] = field(default_factory=list)
+
+    def outside(self, root: str) -> list[str]:
+        """Requests to anything but ``root`` (the site's URL) or inline ``data:``."""
+        return [u for u in self.requests if not u.startswith((root, "data:"))]
 
     def goto(self, url: str) -> None:
         self.page.goto(url)
@@ -99,5 +104,6 @@ def watched(browser) -> Iterator[Watched]:
     page.on("console", lambda m: w.errors.append(m.text) if m.type == "error" else None)
     page.on("pageerror", lambda e: w.errors.append(str(e)))
     page.on("requestfailed", lambda r: w.failed.append(f"{r.url}: {r.failure}"))
+    page.on("request", lambda r: w.requests.append(r.url))
     yield w
     context.close()

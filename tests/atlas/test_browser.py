@@ -57,6 +57,7 @@ def test_the_index_loads_with_no_console_error_and_no_failed_request(atlas_site,
     watched.goto(_url(atlas_site / "index.html"))
     watched.page.wait_for_load_state("load")
     assert watched.errors == [] and watched.failed == []
+    assert watched.outside(_url(atlas_site)) == [] and len(watched.requests) > 3
     assert _visible(watched) == [r.id for r in rows]
 
 
@@ -123,6 +124,7 @@ def test_a_bonding_page_loads_and_its_motion_plays(atlas_site, watched, rows, id
     assert f"overcon verify {row.id}" in watched.page.text_content("ul.commands")
     _check_viewer(watched)
     assert watched.errors == [] and watched.failed == []
+    assert watched.outside(_url(atlas_site)) == []
 
 
 @pytest.mark.parametrize("kind", ["family", "example"])
@@ -160,6 +162,7 @@ def test_the_site_works_from_a_static_web_server(atlas_site, watched) -> None:
         server.shutdown()
         server.server_close()
     assert bad == [] and watched.errors == [] and watched.failed == []
+    assert watched.outside(base) == []
 
 
 def _not_blank(path: Path) -> None:
