@@ -3,8 +3,8 @@ fast its index becomes interactive in headless Chromium.
 
 Budgets (issue 22): the whole site in < 120 s on 2 cores from a warm cache, < 40 MB in all, each
 bonding page < 1 MB plus the shared assets, the index interactive in < 1 s in headless Chromium.
-Printed, with the ratio of the build on ``--jobs`` workers to one worker measured on a sample of
-pages in the same run.
+Printed, with the whole site built on ``--jobs`` workers and on one in the same run (their ratio)
+and the CPU time of the one-worker build, which does not depend on what else the machine runs.
 
 Run: ``python benchmarks/bench_atlas.py [--jobs 2] [--out DIR]``
 """
@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import resource
 import statistics
 import sys
 import tempfile
@@ -25,12 +24,6 @@ from overcon_cli.output.atlas import build_site, gather
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from tests.atlas.chromium import launch
-
-
-def _cpu() -> float:
-    """User + system CPU seconds of this process and of its finished children (the workers)."""
-    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
 
 
 def _sizes(root: Path) -> tuple[int, str, int]:
@@ -64,6 +57,13 @@ def _interactive(index: Path, runs: int = 5) -> list[float] | None:
     return out
 
 
+def _build(site, out: Path, jobs: int) -> tuple[object, float, float]:
+    """Build the site; wall seconds, and CPU seconds of this process (all of it when ``jobs == 1``)."""
+    cpu, t = time.process_time(), time.perf_counter()
+    res = build_site(site, out, jobs=jobs)
+    return res, time.perf_counter() - t, time.process_time() - cpu
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--jobs", type=int, default=2)
@@ -73,40 +73,30 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         os.environ.setdefault("OVERCON_CACHE_DIR", str(Path(tmp) / "cache"))
         t = time.perf_counter()
-        site = gather(cat)  # fills the certificate cache
+        gather(cat)  # fills the certificate cache
         cold = time.perf_counter() - t
         t = time.perf_counter()
         site = gather(cat)
         warm = time.perf_counter() - t
         out = Path(args.out) if args.out else Path(tmp) / "site"
         load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-        cpu0 = _cpu()
-        t = time.perf_counter()
-        res = build_site(site, out, jobs=args.jobs)
-        whole = time.perf_counter() - t
-        cpu = _cpu() - cpu0
-        sample = {b.id for b in site.bondings[:: max(1, len(site.bondings) // 12)]}
-        times = {}
-        for jobs in (1, args.jobs):
-            t = time.perf_counter()
-            build_site(site, Path(tmp) / f"sample{jobs}", jobs=jobs, only=lambda r: r.id in sample)
-            times[jobs] = time.perf_counter() - t
+        res, whole, _ = _build(site, out, args.jobs)
+        _, serial, cpu = _build(site, Path(tmp) / "serial", 1)
         total, worst, worst_size = _sizes(out)
         plotly = (out / "assets" / "plotly.min.js").stat().st_size
         ready = _interactive(out / "index.html")
     pages = sum(res.pages.values())
-    print(f"certificates: {len(site.bondings)} bondings, {cold:.1f} s cold, read back in {warm:.2f} s")
     print(
-        f"whole site, {args.jobs} worker(s), warm cache: {whole:.1f} s for {pages} pages "
-        f"({res.pages}), {len(res.files)} files (budget < 120 s on 2 cores)"
+        f"gather (certificates, Table 9 readings, Table 2 rows): {cold:.1f} s cold cache, {warm:.1f} s warm"
     )
     print(
-        f"  CPU {cpu:.1f} s (this process and its workers; {cpu / pages:.2f} s per page), load average "
-        f"{load:.1f} at the start: {cpu / max(1, args.jobs):.1f} s of wall time on {args.jobs} idle cores"
+        f"whole site from a warm cache: {whole:.1f} s on {args.jobs} workers, {serial:.1f} s on 1 "
+        f"(ratio {serial / whole:.2f}); {pages} pages {res.pages}, {len(res.files)} files; load average "
+        f"{load:.1f} at the start (budget < 120 s on 2 cores)"
     )
     print(
-        f"  sample of {len(sample)} bonding pages: {times[1]:.1f} s on 1 worker, {times[args.jobs]:.1f} s on "
-        f"{args.jobs}: ratio {times[1] / times[args.jobs]:.2f}"
+        f"  CPU of the 1-worker build: {cpu:.1f} s ({cpu / pages:.2f} s a page): "
+        f"{cpu / args.jobs:.1f} s of wall time on {args.jobs} idle cores"
     )
     print(
         f"size: {total / 1e6:.1f} MB in all (budget < 40 MB), plotly.js {plotly / 1e6:.1f} MB once in assets/"
