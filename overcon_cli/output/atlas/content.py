@@ -27,9 +27,11 @@ from overcon_cli.design.table2 import PrintedRow, measure_printed_row
 from overcon_cli.design.verification import select_jobs
 from overcon_cli.kinematics.rrrs import solve
 from overcon_cli.kinematics.rrrs.walk import walk
+from overcon_cli.model.errors import OverconError
 
 if TYPE_CHECKING:
     from overcon_cli.data.catalog import Catalog
+    from overcon_cli.design.actuation import Actuation
     from overcon_cli.design.enumeration import Bonding
     from overcon_cli.design.table9 import ReadingResult
     from overcon_cli.model.types import ConditionClass
@@ -39,6 +41,7 @@ __all__ = [
     "Family",
     "Row",
     "SiteData",
+    "actuation",
     "bonding_subject",
     "family_subject",
     "gather",
@@ -190,13 +193,24 @@ def family_subject(catalog: Catalog, ident: str) -> RRRSSubject:
     return RRRSSubject(ident, f"{ident}.yaml", p, c, path, start, periodic, tuple(fams))
 
 
-def recommended_motors(subject: LoopSubject, ground: int) -> tuple[int, ...] | None:
-    """The recommended motors of a ground choice, or None where the tool does not state them yet.
+def actuation(subject: LoopSubject, ground: int) -> Actuation | None:
+    """The recommended actuation of a ground choice (:meth:`LoopSubject.actuation`, as certified and
+    cached), or None for a loop without certified motion.
 
-    The one place the atlas asks for actuation (issue 21: M motors per ground choice); every page
-    and the index show what this returns.
+    The one place the atlas asks for motors; every page and the index show what this returns.
     """
-    return None
+    if not (subject.certified and subject.mobility >= 1):
+        return None
+    try:
+        return subject.actuation(ground)
+    except OverconError:
+        return None
+
+
+def recommended_motors(subject: LoopSubject, ground: int) -> tuple[int, ...] | None:
+    """The recommended motors of a ground choice (``motor1`` first), or None (see :func:`actuation`)."""
+    a = actuation(subject, ground)
+    return a.motors if a is not None else None
 
 
 def motors_text(motors: tuple[int, ...] | None) -> str:

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 from overcon_cli import __version__
 from overcon_cli.output.atlas.content import (
+    actuation,
     bonding_subject,
     files_dir,
     motors_text,
@@ -90,6 +91,10 @@ def _certificate(s: LoopSubject) -> list[tuple[str, str]]:
     return rows
 
 
+def _where(points: Any) -> str:
+    return ", ".join(p.describe() for p in points) if points else "nowhere"
+
+
 def _grounds(s: LoopSubject, shown: int | None) -> list[dict[str, Any]]:
     out = []
     for g in s.certification.ground_choices:
@@ -97,13 +102,19 @@ def _grounds(s: LoopSubject, shown: int | None) -> list[dict[str, Any]]:
             " ".join(map(str, leg)) + (" (self-motion)" if red else "")
             for leg, red in zip(g.legs, g.redundant, strict=True)
         ]
+        a = actuation(s, g.ground)
         out.append(
             {
                 "ground": g.ground,
                 "leg1": legs[0],
                 "leg2": legs[1],
                 "ee_dof": g.ee_dof,
-                "motors": motors_text(recommended_motors(s, g.ground)),
+                "ee_singular": _where(g.ee_singular_at),
+                "motors": motors_text(a.motors if a is not None else None),
+                "on_ground": a.base_mounted if a is not None else "",
+                "sigma": f"{a.min_sigma:.3g}" if a is not None else "",
+                "singular": _where(a.singular_at) if a is not None else "",
+                "admissible": a.admissible if a is not None else "",
                 "shown": g.ground == shown,
             }
         )
@@ -131,7 +142,13 @@ def _loop_downloads(out: Written, base: str, s: LoopSubject, ground: int | None)
     if s.certified and s.mobility > 0:
         exp = subject_mjcf(s, ground)
         out.text(f"{base}/model.xml", exp.xml)
-        items.append(("model.xml", f"MuJoCo model (MJCF) at the witness, ground link {exp.ground_link}"))
+        items.append(
+            (
+                "model.xml",
+                f"MuJoCo model (MJCF) at the witness, ground link {exp.ground_link}, a position actuator "
+                f"on each recommended motor ({motors_text(exp.motors)})",
+            )
+        )
     name = base.rsplit("/", 1)[-1]
     return [
         {"href": f"{name}/{f}", "label": f, "size": out.size(f"{base}/{f}"), "what": what}
@@ -157,18 +174,22 @@ def _scene(s: LoopSubject, ground: int | None) -> tuple[str, str]:
     """The 3-D figure as script JSON and a note, or no figure and why."""
     if not (s.certified and s.mobility > 0):
         return "", "No certified motion to show."
-    frames = s.frames(FRAMES, ground)
-    motors = recommended_motors(s, ground) if ground is not None else None
-    title = f"{s.id}: certified motion" + (f", ground link {ground}" if ground is not None else "")
-    fig = loop_figure(frames, s.ee_link, ground, motors or (), title)
-    where = f"grounded at link {ground}" if ground is not None else "link n fixed"
-    note = (
-        f"{len(frames)} closed configurations along the certified motion from the witness ({where}), "
-        "out until a joint has turned 1 rad and back; joints sharing one point are drawn moved along "
-        "their axes, the × marks where those axes meet."
+    g = s.drive_ground(ground)  # the default ground, or link n for a loop without an end effector
+    motors = recommended_motors(s, g) or ()
+    frames = s.frames(FRAMES, g, motors or None)
+    fig = loop_figure(frames, s.ee_link, g, motors, f"{s.id}: certified motion, ground link {g}")
+    held = motors_text(motors[1:]) if len(motors) > 1 else "none"
+    drive = (
+        f"motor 1 (joint {motors[0]}) turns out to the end of its range, back through the witness to "
+        f"the other end and back, the other motors ({held}) held"
+        if motors
+        else "the certified motion"
     )
-    if motors is None and ground is not None:
-        note += " Motors are not marked: the tool does not state recommended motors yet."
+    note = (
+        f"{len(frames)} closed configurations from the witness, grounded at link {g}: {drive} (as "
+        "overcon animate and the MJCF model drive it). Motors are red; joints sharing one point are drawn "
+        "moved along their axes, the × marks where those axes meet."
+    )
     return script_json(fig), note
 
 
