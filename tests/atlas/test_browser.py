@@ -188,7 +188,7 @@ def test_screenshots_of_the_index_and_a_bonding_page(atlas_site, watched, tmp_pa
         if m is not None:
             watched.page.select_option("select[name=m]", m)
         else:  # a few frames into the motion
-            for _ in range(12):
+            for _ in range(6):
                 watched.page.click("#step-fwd")
         watched.page.wait_for_timeout(500)
         out = (PICTURES if keep else tmp_path) / name

@@ -153,6 +153,7 @@ def test_the_downloads_open(atlas_site) -> None:
         g = nx.read_graphml(d / "graph.graphml")
         witness = json.loads((d / "witness.json").read_text(encoding="utf-8"))
         assert witness["certified"] and g.number_of_edges() == witness["joints"]
+        assert model.nu == witness["expected_mobility"]  # one actuator per recommended motor
     fam = atlas_site / "families" / "new-asymmetric"
     assert solve(load_params(str(fam / "params.yaml"))).verdict == "mobile"
     assert mujoco.MjModel.from_xml_path(str(fam / "model.xml")).njnt >= 1

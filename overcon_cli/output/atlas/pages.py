@@ -176,7 +176,7 @@ def _scene(s: LoopSubject, ground: int | None) -> tuple[str, str]:
         return "", "No certified motion to show."
     g = s.drive_ground(ground)  # the default ground, or link n for a loop without an end effector
     motors = recommended_motors(s, g) or ()
-    frames = s.frames(FRAMES, g, motors or None)
+    frames = s.frames(FRAMES, g)  # driven by the recommended motors, as certified (and cached)
     fig = loop_figure(frames, s.ee_link, g, motors, f"{s.id}: certified motion, ground link {g}")
     held = motors_text(motors[1:]) if len(motors) > 1 else "none"
     drive = (
