@@ -170,6 +170,47 @@ def _foreign_workers(client: Any) -> str:
     return ""
 
 
+class _HeldLogs:
+    """A filter on the handlers of Dask's ``distributed`` logger that holds the records back."""
+
+    def __init__(self) -> None:
+        self.records: list[Any] = []
+
+    def filter(self, record: Any) -> bool:
+        self.records.append(record)
+        return False
+
+
+@contextlib.contextmanager
+def held_dask_logs() -> Iterator[None]:
+    """Dask's log records of this process, held while the block runs and shown when it ends.
+
+    When the block is interrupted (Ctrl-C, or SIGTERM as :class:`KeyboardInterrupt`) they are
+    dropped: the same signal stops the worker processes, and the scheduler's report that a worker
+    it lost held data is then expected, not news; the run says why it stopped in one line.
+    """
+    import logging
+
+    handlers = list(logging.getLogger("distributed").handlers)
+    held = _HeldLogs()
+    for handler in handlers:
+        handler.addFilter(held)
+    interrupted = False
+    try:
+        yield
+    except KeyboardInterrupt:
+        interrupted = True
+        raise
+    finally:
+        for handler in handlers:
+            handler.removeFilter(held)
+        if not interrupted:
+            for record in held.records:
+                for handler in handlers:
+                    if record.levelno >= handler.level:
+                        handler.handle(record)
+
+
 def _distributed() -> Any:
     try:
         import distributed
@@ -196,6 +237,14 @@ def open_engine(
         yield InProcess()
         return
     distributed = _distributed()
+    with held_dask_logs():
+        yield from _dask_engine(distributed, scheduler, workers, timeout)
+
+
+def _dask_engine(
+    distributed: Any, scheduler: str | None, workers: int | None, timeout: float
+) -> Iterator[DaskEngine]:
+    """A Dask engine (see :func:`open_engine`), closed when the generator ends."""
     import logging
 
     cluster = None

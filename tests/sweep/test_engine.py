@@ -1,5 +1,7 @@
 """The engines: a remote cluster must run this overcon; the in-process engine streams in order."""
 
+import contextlib
+
 import pytest
 
 from overcon_cli.design.sweep import make_spec, partitions, run_partition
@@ -41,3 +43,36 @@ def test_a_malformed_scheduler_address_is_refused(bad):
 
     with pytest.raises(SweepSpecError, match="not tcp://HOST:PORT"):
         check_address(bad)
+
+
+def _dask_handler_output():
+    """A stream handler on Dask's logger, as distributed installs one; its text afterwards."""
+    import io
+    import logging
+
+    out = io.StringIO()
+    handler = logging.StreamHandler(out)
+    logging.getLogger("distributed").addHandler(handler)
+    return out, handler
+
+
+@pytest.mark.parametrize("interrupted", [False, True])
+def test_dask_logs_are_shown_when_the_run_ends_and_dropped_when_it_is_interrupted(interrupted):
+    """The scheduler's report of a worker the same SIGTERM stopped is not a second stderr line."""
+    import logging
+
+    from overcon_cli.design.sweep_engine import held_dask_logs
+
+    out, handler = _dask_handler_output()
+    try:
+        with pytest.raises(KeyboardInterrupt) if interrupted else contextlib.nullcontext():
+            with held_dask_logs():
+                logging.getLogger("distributed.scheduler").error("Removing worker lost data")
+                assert out.getvalue() == ""  # held while the run goes on
+                if interrupted:
+                    raise KeyboardInterrupt
+        assert out.getvalue() == ("" if interrupted else "Removing worker lost data\n")
+        logging.getLogger("distributed.scheduler").error("after")
+        assert out.getvalue().endswith("after\n")  # the handler is as it was
+    finally:
+        logging.getLogger("distributed").removeHandler(handler)
