@@ -50,6 +50,7 @@ _HOMES = {
     "InputError": "overcon_cli.model.errors",
     "DomainError": "overcon_cli.model.errors",
     "NotConstructible": "overcon_cli.model.errors",
+    "ParameterError": "overcon_cli.model.errors",
     "ConditionClass": "overcon_cli.model.types",
     "ExportFormat": "overcon_cli.model.types",
     "Verdict": "overcon_cli.model.types",
@@ -69,6 +70,7 @@ __all__ = [  # the curated public names (tests/test_api.py checks they are those
     "InputError",
     "NotConstructible",
     "OverconError",
+    "ParameterError",
     "RRRSParams",
     "Selection",
     "Verdict",
@@ -87,7 +89,14 @@ if TYPE_CHECKING:
     from overcon_cli.design.certified import CertifiedBondings
     from overcon_cli.design.certified_bonding import CertifiedBonding, Selection
     from overcon_cli.design.rrrs_check import CheckResult
-    from overcon_cli.model.errors import CatalogError, DomainError, InputError, NotConstructible, OverconError
+    from overcon_cli.model.errors import (
+        CatalogError,
+        DomainError,
+        InputError,
+        NotConstructible,
+        OverconError,
+        ParameterError,
+    )
     from overcon_cli.model.rrrs import RRRSParams
     from overcon_cli.model.types import AngleUnit, ConditionClass, ExportFormat, Verdict
 

@@ -18,9 +18,10 @@ True
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
+from overcon_cli.model.errors import ParameterError
 from overcon_cli.model.types import ANGLE_UNITS, EXPORT_FORMATS, GRAPH_FORMATS, one_of
 
 if TYPE_CHECKING:
@@ -231,6 +232,7 @@ def export(
     fmt: ExportFormat = "graphml",
     *,
     ground: int | None = None,
+    motors: Sequence[int] | None = None,
     catalog_dir: PathLike | None = None,
 ) -> str:
     """A bonding (or a structural group, an example, an RRRS linkage) as a document.
@@ -245,6 +247,9 @@ def export(
         the certified witness configuration.
     ground : int, optional
         The ground link (default: the certified ground choice with the largest ee DoF).
+    motors : sequence of int, optional
+        The M joints the MJCF model drives, ``motor1`` first (default: the recommended
+        admissible set of the ground choice); ``fmt="mjcf"`` only.
     catalog_dir : path-like, optional
         The catalog an id refers to (default: the packaged one).
 
@@ -256,8 +261,10 @@ def export(
     Raises
     ------
     DomainError
-        For an unknown ``fmt``, an id that names nothing exportable, or a ground link that is
-        not a link of the loop.
+        For an unknown ``fmt`` or an id that names nothing exportable.
+    ParameterError
+        For a ground link that is not a link of the loop (or is its ee link), or motors that are
+        not an admissible actuation set, or motors given for a graph format.
     NotConstructible
         For an MJCF model of a loop without certified geometry.
 
@@ -274,7 +281,9 @@ def export(
     if fmt == "mjcf":
         from overcon_cli.output.mjcf import subject_mjcf
 
-        return subject_mjcf(subject, ground).xml
+        return subject_mjcf(subject, ground, motors=motors).xml
+    if motors is not None:
+        raise ParameterError("motors", ",".join(map(str, motors)), "only a MuJoCo model has motors")
     from overcon_cli.output.graphs import graph_text
 
     if isinstance(subject, LoopSubject):

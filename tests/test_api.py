@@ -221,6 +221,18 @@ def test_export_is_what_the_export_command_writes(api_cat, runner, fmt):
     assert oc.export(b, fmt) == res.stdout == oc.export(b.id, fmt)
 
 
+def test_a_refused_ground_or_motor_set_names_the_parameter_not_a_flag(api_cat):
+    b = api_cat["sg2-M4-P4S5-e1"]
+    with pytest.raises(oc.ParameterError, match=r"^ground 10: sg2-M4-P4S5-e1 has links 1\.\.9$") as exc:
+        oc.export(b, "mjcf", ground=10)
+    assert exc.value.param == "ground" and isinstance(exc.value, DomainError)
+    with pytest.raises(oc.ParameterError, match=r"^motors 1,2: sg2-M4-P4S5-e1 has mobility 4"):
+        oc.export(b, "mjcf", motors=(1, 2))
+    assert oc.export(b, "mjcf", ground=6, motors=(6, 1, 2, 9)) == oc.export(b, "mjcf", ground=6)
+    with pytest.raises(oc.ParameterError, match=r"^motors 6,1,2,9: only a MuJoCo model has motors$"):
+        oc.export(b, "graphml", motors=(6, 1, 2, 9))
+
+
 def test_export_of_a_params_file_and_a_bad_format(api_cat):
     assert oc.export(EXAMPLES / "mobile.yaml", "json").startswith("{")
     with pytest.raises(DomainError, match=r"^fmt must be one of graphml, gml, json, dot, mjcf, got 'svg'$"):

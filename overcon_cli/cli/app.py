@@ -25,7 +25,7 @@ from overcon_cli import __version__
 from overcon_cli.cli.options import catalog_option, common
 from overcon_cli.cli.signals import EXIT_TERMINATED, Terminated, sigterm_raises
 from overcon_cli.cli.state import state
-from overcon_cli.model.errors import OverconError, one_line
+from overcon_cli.model.errors import OverconError, ParameterError, one_line
 
 __all__ = [
     "EXIT_FAILED",
@@ -76,7 +76,7 @@ class OverconGroup(click.Group):
         except OverconError as exc:
             if state(ctx).debug:
                 raise
-            raise _Reported(str(exc), EXIT_INPUT) from None
+            raise _Reported(self._in_flags(ctx, exc), EXIT_INPUT) from None
         except BrokenPipeError:
             raise _PipeClosed from None
         except (KeyboardInterrupt, OSError):
@@ -87,6 +87,17 @@ class OverconGroup(click.Group):
             raise _Reported(
                 f"internal error: {type(exc).__name__}: {exc} (rerun with --debug)", EXIT_INTERNAL
             ) from None
+
+    def _in_flags(self, ctx: click.Context, exc: OverconError) -> str:
+        """The error's line, a refused parameter named by the option of the command that sets it
+        (core errors name parameters; ``ground 7: ...`` is ``--ground 7: ...`` here)."""
+        name = ctx.invoked_subcommand
+        command = self.get_command(ctx, name) if name else None
+        if isinstance(exc, ParameterError) and command is not None:
+            flag = "--" + exc.param.replace("_", "-")
+            if any(flag in p.opts for p in command.params):
+                return exc.naming(flag)
+        return str(exc)
 
     def main(self, args: Sequence[str] | None = None, prog_name: str | None = None, **extra: Any) -> Any:  # type: ignore[override]
         extra.pop("standalone_mode", None)

@@ -33,6 +33,7 @@ __all__ = [
     "motors_option",
     "output_file",
     "seed_option",
+    "set_option",
 ]
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -245,6 +246,34 @@ def output_file(help_text: str, allow_dash: bool = False) -> Callable[[F], F]:
         type=click.Path(dir_okay=False, allow_dash=allow_dash),
         required=True,
         help=help_text,
+    )
+
+
+def _key_numbers(
+    _: click.Context, __: click.Parameter, values: tuple[str, ...]
+) -> dict[str, tuple[float, str]]:
+    """``KEY=NUMBER`` pairs: the number and the text as typed (written back as typed)."""
+    import math
+
+    out = {}
+    for item in values:
+        key, sep, val = item.partition("=")
+        try:
+            if not sep or not key.strip():
+                raise ValueError
+            x = float(val)
+        except ValueError:
+            raise click.BadParameter(f"{item[:60]!r} is not KEY=NUMBER") from None
+        if not math.isfinite(x):
+            raise click.BadParameter(f"{key.strip()}: must be a finite number, got {val.strip()!r}")
+        out[key.strip()] = (x, val.strip())
+    return out
+
+
+def set_option(dest: str, help_text: str) -> Callable[[F], F]:
+    """``--set KEY=VALUE`` (repeatable) into ``dest``: ``{key: (number, text as typed)}``."""
+    return click.option(
+        "--set", dest, multiple=True, callback=_key_numbers, metavar="KEY=VALUE", help=help_text
     )
 
 

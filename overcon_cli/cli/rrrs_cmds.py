@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 import click
 
 from overcon_cli.cli import options
-from overcon_cli.cli.options import BATCH, FAMILY, accepts, common
+from overcon_cli.cli.options import BATCH, FAMILY, accepts, common, set_option
 from overcon_cli.cli.state import state
 
 if TYPE_CHECKING:
@@ -220,25 +220,6 @@ def _unwritable(r: CheckResult, exc: Exception) -> CheckResult:
     )
 
 
-def _setting(_: click.Context, __: click.Parameter, values: tuple[str, ...]) -> dict[str, tuple[float, str]]:
-    """``KEY=NUMBER`` pairs: the number and the text as typed (written back as typed)."""
-    import math
-
-    out = {}
-    for item in values:
-        key, sep, val = item.partition("=")
-        try:
-            if not sep or not key.strip():
-                raise ValueError
-            x = float(val)
-        except ValueError:
-            raise click.BadParameter(f"{item[:60]!r} is not KEY=NUMBER") from None
-        if not math.isfinite(x):
-            raise click.BadParameter(f"{key.strip()}: must be a finite number, got {val.strip()!r}")
-        out[key.strip()] = (x, val.strip())
-    return out
-
-
 class _FamilyHelp(click.Command):
     """``synth-rrrs --help`` lists each family's settable keys (read from the packaged catalog)."""
 
@@ -258,14 +239,7 @@ class _FamilyHelp(click.Command):
 
 @click.command("synth-rrrs", cls=_FamilyHelp, short_help="Write a mobile RRRS linkage of a Table 2 family.")
 @click.argument("family", type=FAMILY)
-@click.option(
-    "--set",
-    "settings",
-    multiple=True,
-    callback=_setting,
-    metavar="KEY=VALUE",
-    help="Set a key of the family (see below; angles in degrees), repeatable.",
-)
+@set_option("settings", "Set a key of the family (see below; angles in degrees), repeatable.")
 @click.option(
     "-o",
     "--output",

@@ -6,8 +6,7 @@ from typing import Any
 
 import click
 
-from overcon_cli.cli.options import FAMILY, accepts, common
-from overcon_cli.cli.rrrs_cmds import _setting
+from overcon_cli.cli.options import FAMILY, accepts, common, set_option
 from overcon_cli.cli.signals import EXIT_TERMINATED, Terminated
 from overcon_cli.cli.state import state
 
@@ -26,14 +25,7 @@ PLOT_LIMIT = 10**7  #: points the map can draw (one byte each while the sweep ru
     metavar="KEY=LO:HI:N",
     help="Vary a settable key over N evenly spaced values from LO to HI (repeatable; angles in degrees).",
 )
-@click.option(
-    "--set",
-    "sets",
-    multiple=True,
-    callback=_setting,
-    metavar="KEY=VALUE",
-    help="Fix a settable key (repeatable); the others keep the family's defaults.",
-)
+@set_option("sets", "Fix a settable key (repeatable); the others keep the family's defaults.")
 @click.option(
     "-o",
     "--output",

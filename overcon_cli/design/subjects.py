@@ -47,7 +47,7 @@ from overcon_cli.kinematics.se3 import legs as loop_legs
 from overcon_cli.kinematics.strokes import Stroke, stroke
 from overcon_cli.model.chain import loop_graph, rrrs_graph
 from overcon_cli.model.conditions import loop_conditions
-from overcon_cli.model.errors import DomainError, NotConstructible, one_line
+from overcon_cli.model.errors import DomainError, NotConstructible, ParameterError, one_line
 from overcon_cli.model.notation import loop_notation
 
 if TYPE_CHECKING:
@@ -168,11 +168,10 @@ class LoopSubject:
         """``ground`` if it is a link of the loop other than the ee link, else a DomainError."""
         n, ee = self.n, self.ee_link
         if not 1 <= ground <= n:
-            raise DomainError(f"--ground {ground}: {self.id} has links 1..{n}")
+            raise ParameterError("ground", ground, f"{self.id} has links 1..{n}")
         if ground == ee:
-            raise DomainError(
-                f"--ground {ground}: link {ee} is the end effector of {self.id}; "
-                f"choose another link of 1..{n}"
+            raise ParameterError(
+                "ground", ground, f"link {ee} is the end effector of {self.id}; choose another link of 1..{n}"
             )
         return ground
 
@@ -205,11 +204,13 @@ class LoopSubject:
             return an.recommend(ground)
         self.check_motors(motors)
         if an.find(motors) is None:
-            raise DomainError(
-                f"--motors {','.join(map(str, motors))}: not an admissible actuation set of {self.id}: "
+            raise ParameterError(
+                "motors",
+                ",".join(map(str, motors)),
+                f"not an admissible actuation set of {self.id}: "
                 f"holding them leaves the passive screw matrix of rank {an.passive_rank(motors)} "
                 f"< {self.n - self.mobility} at the witness, so the loop still moves "
-                f"({len(an.sets)} sets of {self.mobility} joints are admissible)"
+                f"({len(an.sets)} sets of {self.mobility} joints are admissible)",
             )
         return an.actuation(motors, ground)
 
@@ -236,11 +237,13 @@ class LoopSubject:
         """A DomainError unless ``motors`` are M distinct joints of the loop."""
         text = ",".join(map(str, motors))
         if len(set(motors)) != len(motors) or any(not 1 <= j <= self.n for j in motors):
-            raise DomainError(f"--motors {text}: must be distinct joints of 1..{self.n}")
+            raise ParameterError("motors", text, f"must be distinct joints of 1..{self.n}")
         if len(motors) != self.mobility:
-            raise DomainError(
-                f"--motors {text}: {self.id} has mobility {self.mobility}, so it takes "
-                f"{self.mobility} motors, not {len(motors)}"
+            raise ParameterError(
+                "motors",
+                text,
+                f"{self.id} has mobility {self.mobility}, "
+                f"so it takes {self.mobility} motors, not {len(motors)}",
             )
 
     def motors(self, ground: int, motors: Sequence[int] | None = None) -> tuple[int, ...]:
@@ -344,7 +347,7 @@ class RRRSSubject:
     def pick_ground(ground: int | None) -> None:
         """None (an RRRS linkage is always grounded at link 4), or a DomainError for another link."""
         if ground not in (None, 4):
-            raise DomainError(f"--ground {ground}: an RRRS linkage is grounded at link 4 (ball to hinge 1)")
+            raise ParameterError("ground", ground, "an RRRS linkage is grounded at link 4 (ball to hinge 1)")
 
     def configuration(self) -> tuple[float, float, float]:
         """The closed configuration exported (alpha13, alpha35, alpha57 in rad)."""

@@ -19,6 +19,7 @@ __all__ = [
     "NotConstructible",
     "OutputError",
     "OverconError",
+    "ParameterError",
     "escape_for_line",
     "one_line",
     "short_repr",
@@ -136,6 +137,30 @@ class OutputError(OverconError):
 
 class DomainError(OverconError, ValueError):
     """A value is outside the domain of a formula (for example lambda not in 2..6)."""
+
+
+class ParameterError(DomainError):
+    """The value given for a named parameter is refused.
+
+    The message names the parameter as the Python API spells it; the command line shows the
+    option that sets it in its place (:meth:`naming`), so a core error never speaks of flags.
+
+    >>> e = ParameterError("ground", 7, "link 7 is the end effector")
+    >>> str(e), e.naming("--ground")
+    ('ground 7: link 7 is the end effector', '--ground 7: link 7 is the end effector')
+    """
+
+    def __init__(self, param: str, value: object, reason: str) -> None:
+        self.param, self.value, self.reason = param, value, reason
+        super().__init__(self.naming(param))
+
+    def naming(self, name: str) -> str:
+        """The message with the parameter called ``name`` (an option of the command line)."""
+        shown = "" if self.value is None else f" {self.value}"
+        return f"{name}{shown}: {self.reason}"
+
+    def __reduce__(self) -> tuple[object, ...]:
+        return (type(self), (self.param, self.value, self.reason))
 
 
 class DependencyError(OverconError):

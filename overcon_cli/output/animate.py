@@ -28,7 +28,7 @@ import numpy as np
 from matplotlib import animation
 from numpy.typing import ArrayLike, NDArray
 
-from overcon_cli.model.errors import DomainError
+from overcon_cli.model.errors import ParameterError
 from overcon_cli.model.loop import link_joints
 from overcon_cli.model.text import plot_text
 from overcon_cli.output.loop_view import (
@@ -434,7 +434,7 @@ def animate_subject(
         )
         return len(fr)
     if motors is not None and tuple(motors) != (1,):
-        raise DomainError("--motors: an RRRS linkage has one motor, on hinge 1")
+        raise ParameterError("motors", None, "an RRRS linkage has one motor, on hinge 1")
     rf = subject.frames(frames)
     animate_rrrs(
         rf, path, f"RRRS {subject.id}: {subject.closure.verdict}", fps=fps, still=still, autoplay=autoplay

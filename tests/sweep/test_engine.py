@@ -65,12 +65,12 @@ def test_dask_logs_are_shown_when_the_run_ends_and_dropped_when_it_is_interrupte
 
     out, handler = _dask_handler_output()
     try:
-        with pytest.raises(KeyboardInterrupt) if interrupted else contextlib.nullcontext():
-            with held_dask_logs():
-                logging.getLogger("distributed.scheduler").error("Removing worker lost data")
-                assert out.getvalue() == ""  # held while the run goes on
-                if interrupted:
-                    raise KeyboardInterrupt
+        stops = pytest.raises(KeyboardInterrupt) if interrupted else contextlib.nullcontext()
+        with stops, held_dask_logs():
+            logging.getLogger("distributed.scheduler").error("Removing worker lost data")
+            assert out.getvalue() == ""  # held while the run goes on
+            if interrupted:
+                raise KeyboardInterrupt
         assert out.getvalue() == ("" if interrupted else "Removing worker lost data\n")
         logging.getLogger("distributed.scheduler").error("after")
         assert out.getvalue().endswith("after\n")  # the handler is as it was

@@ -20,7 +20,7 @@ from overcon_cli.design.actuation import analyse, motor_ranges
 from overcon_cli.kinematics.motion import REACH_RAD
 from overcon_cli.kinematics.screws import screw_rank
 from overcon_cli.kinematics.se3 import leg_links, unit
-from overcon_cli.model.errors import DomainError
+from overcon_cli.model.errors import ParameterError
 from overcon_cli.output.mjcf.spec import Closure, JointKind, ModelSpec, SolverSettings
 from overcon_cli.output.mjcf.xml import mjcf_document
 from overcon_cli.output.sites import joint_sites
@@ -295,7 +295,7 @@ def subject_mjcf(
     if isinstance(subject, LoopSubject):
         return _loop_export(subject, ground, solver, motors)
     if motors is not None and tuple(motors) != (1,):
-        raise DomainError("--motors: an RRRS linkage has one motor, on hinge 1")
+        raise ParameterError("motors", None, "an RRRS linkage has one motor, on hinge 1")
     hp, hd, c = subject.geometry()
     a13, a35, a57 = (math.degrees(x) for x in subject.configuration())
     note = (
