@@ -126,3 +126,23 @@ def test_the_python_api_block_runs_as_a_doctest(monkeypatch):
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
     runner.run(test)
     assert test.examples and runner.failures == 0
+
+
+def test_the_architecture_table_names_every_module_in_its_layer():
+    table = README[README.index("## Architecture") : README.index("## Development")]
+    rows = {m.group(1): m.group(2) for m in re.finditer(r"^\| `([a-z_]+)/?` \| (.*?) \|", table, re.M)}
+
+    def named(text: str) -> set[str]:
+        return set(re.findall(r"`([a-z0-9_]+)/?`", text))
+
+    pkg = ROOT / "overcon_cli"
+    for layer in ("cli", "output", "design", "data", "kinematics", "model"):
+        mods = {p.stem for p in (pkg / layer).glob("*.py") if p.stem != "__init__"}
+        mods |= {p.name for p in (pkg / layer).iterdir() if (p / "__init__.py").exists()}
+        mods = {m for m in mods if not m.endswith("_cmds")}  # the table says `*_cmds`
+        assert mods <= named(rows[layer]), (layer, sorted(mods - named(rows[layer])))
+    for sub in ("kinematics/rrrs", "output/mjcf", "output/atlas"):
+        mods = {p.stem for p in (pkg / sub).glob("*.py") if p.stem != "__init__"}
+        key = f"`{sub.split('/')[1]}/` ("
+        row = next(r for r in rows.values() if key in r)
+        assert mods <= named(row.split(key, 1)[1].split(")", 1)[0]), sub
