@@ -68,6 +68,8 @@ def test_filtering_m_3_shows_the_catalogues_count(atlas_site, watched, catalogue
     assert len(shown) == catalogue.counts()[3]["total"]
     assert set(shown) == {b.id for b in catalogue.listed() if b.mobility == 3}
     assert watched.page.text_content("#shown-bonding") == str(len(shown))
+    every = _visible(watched)  # the filter bar counts the rows of all sections (examples, families too)
+    assert watched.page.text_content("#shown-all") == f"{len(every)} rows shown in all sections"
 
 
 @pytest.mark.parametrize(

@@ -21,7 +21,7 @@
       });
       Array.prototype.forEach.call(document.querySelectorAll("[id^=shown-]"), function (el) {
         var kind = el.id.slice(6);
-        el.textContent = kind === "all" ? all + " shown" : String(shown[kind] || 0);
+        el.textContent = kind === "all" ? all + " rows shown in all sections" : String(shown[kind] || 0);
       });
     }
     form.addEventListener("input", apply);
