@@ -4,20 +4,23 @@
 '<table><caption>sg4 &amp; co</caption><tr><th>M</th><td>2</td>'
 >>> html_table([["ee <DoF>", None]])
 '<table><tr><th>ee &lt;DoF&gt;</th><td>-</td></tr></table>'
+>>> html_table([["name", "a\\x1b[2Jb"]])
+'<table><tr><th>name</th><td>a\\\\x1b[2Jb</td></tr></table>'
 >>> html_table([[1, 2]], header=["a", "b"])
 '<table><tr><th>a</th><th>b</th></tr><tr><td>1</td><td>2</td></tr></table>'
 """
 
 from __future__ import annotations
 
-import html
 from collections.abc import Iterable, Sequence
+
+from overcon_cli.model.text import html_text
 
 __all__ = ["html_table"]
 
 
 def _cell(value: object) -> str:
-    return "-" if value is None else html.escape(str(value))
+    return "-" if value is None else html_text(str(value))
 
 
 def html_table(

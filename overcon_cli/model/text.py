@@ -47,6 +47,7 @@ __all__ = [
     "LATEX_SYMBOLS",
     "csv_cell",
     "escape_for_line",
+    "html_text",
     "json_text",
     "latex_math",
     "latex_text",
@@ -249,6 +250,20 @@ def xml_text(text: str) -> str:
     'a\\\\x01b\\\\ufffe\\\\ud800\\\\r \\u540d\\n'
     """
     return _NOT_XML.sub(lambda m: _escape_char(m.group()), text)
+
+
+def html_text(text: str) -> str:
+    """``text`` for an HTML element or attribute: the characters of :func:`terminal_text`
+    shown as escapes (a control character is a parse error in HTML), then ``&<>"'`` escaped.
+
+    Examples
+    --------
+    >>> html_text("<b>\\x1b[1m & 'x'\\u2028")
+    '&lt;b&gt;\\\\x1b[1m &amp; &#x27;x&#x27;\\\\u2028'
+    """
+    import html
+
+    return html.escape(terminal_text(text))
 
 
 def xml_comment(text: str) -> str:
