@@ -41,10 +41,12 @@ def test_every_example_has_a_literal_reading_equal_to_its_print(cat):
 
 @pytest.mark.parametrize(("ex", "k"), CASES)
 def test_a_reading_witness_meets_every_condition_of_the_reading(measured, ex, k):
-    """DH parameters recomputed from the witness axes satisfy each printed equation."""
+    """DH parameters recomputed from the witness axes satisfy each printed equation; a reading
+    has no witness only when it does not assemble (9.2's, see the next test)."""
     res = measured[(ex, k)]
     if res.witness is None:
-        pytest.skip("does not assemble: no witness")
+        assert res.assembled == 0, (ex, res.reading.name)
+        return
     pts, dirs = from_witness(res.witness)
     params = dh_from_axes(pts, dirs)
     n = SIZE[ex][0]
