@@ -45,6 +45,7 @@ def _refine_assembly(
         return float(closure_residual(p, v[0:1], v[1:2], v[2:3])[0])
 
     best, best_res = x.copy(), fk(x)
+    seen = {x.tobytes()}
     for _ in range(iters):
         T, al, be = target(p, g, x[0:1])
         c35, s35, c57, s57 = np.cos(x[1:2]), np.sin(x[1:2]), np.cos(x[2:3]), np.sin(x[2:3])
@@ -61,6 +62,11 @@ def _refine_assembly(
             best, best_res = x.copy(), res
         if float(np.max(np.abs(step))) < 1e-15 or best_res == 0.0:
             break
+        # the iterate is a function of the previous one alone: once it repeats (rounding makes it
+        # cycle near a root) the rest of the iterations repeat too and cannot improve the best
+        if (key := x.tobytes()) in seen:
+            break
+        seen.add(key)
     return wrap_angle(float(best[0])), wrap_angle(float(best[1])), wrap_angle(float(best[2])), best_res
 
 

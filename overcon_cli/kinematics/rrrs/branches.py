@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from overcon_cli.kinematics.rrrs.arcs import Arc, ClosureSet, branch_labels
-from overcon_cli.kinematics.rrrs.chain import branch_angles, solve_points
+from overcon_cli.kinematics.rrrs.chain import Trig, branch_angles, solve_points
 from overcon_cli.kinematics.rrrs.params import (
     JIGGLE,
     JIGGLES,
@@ -96,11 +96,34 @@ def shortest_arc(x: FloatArray, closed: bool = False) -> tuple[float, float]:
         return 0.0, 0.0
     if closed and x.size > 1 and abs(wrap_angle(float(x[0] - x[-1]))) < CLOSING:
         x = np.append(x, x[0])
-    y = np.unwrap(x)
+    y = _unwrap(x)
     lo, hi = float(y.min()), float(y.max())
     width = hi - lo
     start = wrap_angle(lo)
     return start, start + (TWO_PI if width >= TWO_PI - 1e-12 else width)
+
+
+def _unwrap(x: FloatArray) -> FloatArray:
+    """``np.unwrap(x)`` of a 1-D array, value for value, computed only at the steps it changes.
+
+    ``np.unwrap`` corrects the steps of at least pi (and NaN steps) and adds the running sum of
+    the corrections; every other correction is +0.0, which leaves a running sum as it is (no
+    correction is -0.0: it is the difference of two different numbers), so the sum is a running
+    sum of the few corrections held between them.
+    """
+    dd = np.diff(x)
+    big = np.flatnonzero(~(np.abs(dd) < math.pi))  # NaN steps too, as np.unwrap
+    up = np.array(x, copy=True, dtype=float)
+    if not big.size:
+        up[1:] = x[1:] + 0.0
+        return up
+    db = dd[big]
+    ddmod = np.mod(db - -math.pi, TWO_PI) + -math.pi
+    np.copyto(ddmod, math.pi, where=(ddmod == -math.pi) & (db > 0))
+    sums = np.concatenate([[0.0], (ddmod - db).cumsum()])
+    counts = np.diff(np.concatenate([[0], big, [dd.size]]))
+    up[1:] = x[1:] + np.repeat(sums, counts)
+    return up
 
 
 @dataclass(frozen=True)
@@ -290,8 +313,44 @@ def circular_hull(ranges: Sequence[tuple[float, float]]) -> list[float]:
     return [lo, lo + length]
 
 
+def _arc_traces(
+    p: RRRSParams,
+    st: Structure,
+    cs: ClosureSet,
+    k: int,
+    theta: FloatArray,
+    cert_tol: float,
+    at: tuple[FloatArray, FloatArray, FloatArray],
+    notes: list[str],
+) -> list[_ArcTrace]:
+    """The certified arcs of motion of branch ``k``: those of the closure set, or else the runs of
+    certified samples in it (with a note)."""
+    traces = [
+        _trace_arc(p, st, cs, k, arc, theta, cert_tol, at) for arc in cs.arcs if arc.length > LOCK_FLOOR
+    ]
+    if all(tr.certified for tr in traces):
+        return traces
+    notes.append(
+        f"branch {k}: the algebraic closure set does not close at its fixed certification points; "
+        "motion taken from runs of certified samples"
+    )
+    in_set = np.zeros(theta.size, dtype=bool)
+    for arc in cs.arcs:
+        in_set |= arc.contains(theta)
+    runs = _runs(in_set & (at[2] <= cert_tol), theta)
+    traces = [tr for a in runs if (tr := _trace_arc(p, st, cs, k, a, theta, cert_tol, at)).certified]
+    return [tr for tr in traces if tr.arc.length > LOCK_FLOOR]
+
+
 def trace_branch(
-    p: RRRSParams, st: Structure, cs: ClosureSet, k: int, theta: FloatArray, tol: float, cert_tol: float
+    p: RRRSParams,
+    st: Structure,
+    cs: ClosureSet,
+    k: int,
+    theta: FloatArray,
+    tol: float,
+    cert_tol: float,
+    trig: Trig | None = None,
 ) -> tuple[Branch, list[str]]:
     """Follow branch ``k`` over the samples ``theta`` and certify its arcs of motion.
 
@@ -313,6 +372,8 @@ def trace_branch(
     cert_tol : float
         Tolerance that certifies an arc of motion at its fixed points (it decides the verdict, so
         it never depends on ``tol``).
+    trig : (ndarray, ndarray), optional
+        ``(sin(theta), cos(theta))`` when already known.
 
     Returns
     -------
@@ -321,23 +382,9 @@ def trace_branch(
     list of str
         Notes on samples of the closure set that did not certify.
     """
-    a35, a57, res = solve_points(p, theta, branch_labels(cs, k, theta), st)
-    at = (a35, a57, res)
-    in_set = np.zeros(theta.size, dtype=bool)
-    for arc in cs.arcs:
-        in_set |= arc.contains(theta)
+    a35, a57, res = solve_points(p, theta, branch_labels(cs, k, theta), st, trig)
     notes: list[str] = []
-    traces = [
-        _trace_arc(p, st, cs, k, arc, theta, cert_tol, at) for arc in cs.arcs if arc.length > LOCK_FLOOR
-    ]
-    if not all(tr.certified for tr in traces):
-        notes.append(
-            f"branch {k}: the algebraic closure set does not close at its fixed certification points; "
-            "motion taken from runs of certified samples"
-        )
-        runs = _runs(in_set & (res <= cert_tol), theta)
-        traces = [tr for a in runs if (tr := _trace_arc(p, st, cs, k, a, theta, cert_tol, at)).certified]
-        traces = [tr for tr in traces if tr.arc.length > LOCK_FLOOR]
+    traces = _arc_traces(p, st, cs, k, theta, cert_tol, (a35, a57, res), notes)
     moving = (
         np.any([tr.arc.contains(theta) for tr in traces], axis=0) if traces else np.zeros(theta.size, bool)
     )

@@ -26,6 +26,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "Geo",
+    "Trig",
     "branch_angles",
     "closure_residual",
     "geo",
@@ -39,6 +40,8 @@ __all__ = [
 ]
 
 # ------------------------------------------------------------------------------ kinematics
+
+Trig = tuple[FloatArray, FloatArray]  #: ``(sin, cos)`` of an array of angles
 
 
 @dataclass(frozen=True)
@@ -81,7 +84,9 @@ def _cross(a: Vec, b: Vec) -> Vec:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def target(p: RRRSParams, g: Geo, th: FloatArray) -> tuple[Vec, FloatArray, FloatArray]:
+def target(
+    p: RRRSParams, g: Geo, th: FloatArray, trig: Trig | None = None
+) -> tuple[Vec, FloatArray, FloatArray]:
     """The S centre seen from the foot of hinge 2 in the link-1 frame: ``T(alpha13)``, alpha, beta.
 
     Parameters
@@ -92,6 +97,8 @@ def target(p: RRRSParams, g: Geo, th: FloatArray) -> tuple[Vec, FloatArray, Floa
         :func:`geo` of ``p``.
     th : ndarray
         Inputs alpha13, radians.
+    trig : (ndarray, ndarray), optional
+        ``(sin(th), cos(th))`` when already known (computed when omitted).
 
     Returns
     -------
@@ -100,7 +107,7 @@ def target(p: RRRSParams, g: Geo, th: FloatArray) -> tuple[Vec, FloatArray, Floa
     alpha, beta : ndarray
         ``xc S13 - yc C13`` and ``xc C13 + yc S13``.
     """
-    s, c = np.sin(th), np.cos(th)
+    s, c = trig if trig is not None else (np.sin(th), np.cos(th))
     al = p.xc * s - p.yc * c
     be = p.xc * c + p.yc * s
     T = (be - p.a24, -al + p.a35 * g.s24, np.full_like(th, p.h - p.a35 * g.c24))
@@ -265,13 +272,18 @@ def unit_vectors(p: RRRSParams, alpha13: FloatArray, alpha35: FloatArray, alpha5
     """
     th = np.asarray(alpha13, dtype=float)
     a35, a57 = np.asarray(alpha35, dtype=float), np.asarray(alpha57, dtype=float)
-    zero = np.zeros_like(th)
-    s13, c13 = np.sin(th), np.cos(th)
+    return _unit_vectors(p, (np.sin(th), np.cos(th)), (np.sin(a35), np.cos(a35)), (np.sin(a57), np.cos(a57)))
+
+
+def _unit_vectors(p: RRRSParams, t13: Trig, t35: Trig, t57: Trig) -> list[Vec]:
+    """:func:`unit_vectors` from the sines and cosines ``(s, c)`` of the three hinge angles."""
+    s13, c13 = t13
+    zero = np.zeros_like(s13)
     s24, c24, s46, c46 = math.sin(p.alpha24), math.cos(p.alpha24), math.sin(p.alpha46), math.cos(p.alpha46)
     e3: Vec = (c13, s13, zero)  # e1 turned about e2 = z (e2 x e1 = y)
-    e4: Vec = (s13 * s24, -c13 * s24, np.full_like(th, c24))  # (e3 x e2) S24 + e2 C24
+    e4: Vec = (s13 * s24, -c13 * s24, np.full_like(s13, c24))  # (e3 x e2) S24 + e2 C24
     e = [e3, e4]
-    for s, c in ((np.sin(a35), np.cos(a35)), (s46, c46), (np.sin(a57), np.cos(a57))):
+    for s, c in (t35, (s46, c46), t57):
         ei, ej = e[-2], e[-1]
         x = _cross(ej, ei)
         e.append((x[0] * s + ei[0] * c, x[1] * s + ei[1] * c, x[2] * s + ei[2] * c))
@@ -301,9 +313,14 @@ def closure_residual(
     >>> float(closure_residual(p, np.zeros(1), np.zeros(1), np.zeros(1))[0])
     0.0
     """
-    e3, e4, e5, e6, e7 = unit_vectors(p, alpha13, alpha35, alpha57)
+    return _residual(p, unit_vectors(p, alpha13, alpha35, alpha57), np.shape(alpha13))
+
+
+def _residual(p: RRRSParams, e: list[Vec], shape: tuple[int, ...]) -> FloatArray:
+    """:func:`closure_residual` from the unit vectors ``e3 .. e7``."""
+    e3, e4, e5, e6, e7 = e
     rho = (p.xc, p.yc, p.h)
-    sq = np.zeros(np.shape(alpha13))
+    sq = np.zeros(shape)
     for i in range(3):
         d = p.a24 * e3[i] + p.a35 * e4[i] + p.a46 * e5[i] + p.a57 * e6[i] + p.a68 * e7[i] - rho[i]
         sq = sq + d * d
@@ -343,7 +360,11 @@ def branch_angles(
 
 
 def solve_points(
-    p: RRRSParams, alpha13: FloatArray, branch: int | NDArray[np.int_] = 0, st: Structure | None = None
+    p: RRRSParams,
+    alpha13: FloatArray,
+    branch: int | NDArray[np.int_] = 0,
+    st: Structure | None = None,
+    trig: Trig | None = None,
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """(alpha35, alpha57, residual) at the inputs ``alpha13``: see :func:`branch_angles`.
 
@@ -361,6 +382,9 @@ def solve_points(
         0 for the +root, 1 for the -root of the square root (where there are two), per sample.
     st : Structure, optional
         :func:`structure` of ``p`` (computed when omitted).
+    trig : (ndarray, ndarray), optional
+        ``(sin(alpha13), cos(alpha13))`` when already known (the same samples serve every branch
+        and every linkage).
 
     Returns
     -------
@@ -378,13 +402,15 @@ def solve_points(
     g = geo(p)
     th = np.asarray(alpha13, dtype=float)
     labels = np.broadcast_to(np.asarray(branch, dtype=int), th.shape)
-    T, al, be = target(p, g, th)
+    t13 = trig if trig is not None else (np.sin(th), np.cos(th))
+    T, al, be = target(p, g, th, t13)
     floor = RESIDUAL_FACTOR * U * p.magnitude / p.scale
     xs, rs = [], []
     for a57 in _closed_form57(p, st, g, labels, al, be):
-        W, _ = w_vector(p, g, np.cos(a57), np.sin(a57))
+        c57, s57 = np.cos(a57), np.sin(a57)
+        W, _ = w_vector(p, g, c57, s57)
         a35 = _alpha35(g, W, T)
-        res = closure_residual(p, th, a35, a57)
+        res = _residual(p, _unit_vectors(p, t13, (np.sin(a35), np.cos(a35)), (s57, c57)), th.shape)
         bad = np.flatnonzero(res > floor)
         if bad.size:
             b35, b57 = _gauss_newton(p, g, (T[0][bad], T[1][bad], T[2][bad]), a35[bad], a57[bad])
