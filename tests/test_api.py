@@ -60,6 +60,7 @@ def test_importing_the_package_imports_no_layer_and_no_numerics():
     )
 
 
+@pytest.mark.slow
 def test_the_api_runs_without_the_terminal_libraries(api_cat):  # api_cat: the cache is filled
     """The API is the core's, not the command line's: it never imports click or rich."""
     code = (

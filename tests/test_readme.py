@@ -116,6 +116,7 @@ def test_every_sentence_about_rigid_yaml_says_what_it_is():
         assert "rounded to two decimals:" not in text.replace(what, ""), path
 
 
+@pytest.mark.slow
 def test_the_python_api_block_runs_as_a_doctest(monkeypatch):
     """The README's Python API section is a doctest: every output shown is what the API returns."""
     import doctest

@@ -1,5 +1,5 @@
 """The atlas's parts without a browser: the 3-D figure, the animate HTML player, Table 2's printed
-rows as measured, and the command line's refusals (all quick)."""
+rows as measured, the index of a narrowed site, and the command line's refusals."""
 
 from __future__ import annotations
 
@@ -80,6 +80,7 @@ def test_an_rrrs_figure_marks_the_ball_and_the_input_hinge(cat) -> None:
     assert len(fig["frames"]) == 20
 
 
+@pytest.mark.slow
 def test_the_animate_page_uses_svg_buttons_a_fixed_id_and_can_autoplay(tmp_path, subject) -> None:
     g = subject.default_ground()
     frames = subject.frames(4, g)
@@ -143,3 +144,16 @@ def test_atlas_is_listed_and_its_help_names_the_extra(runner) -> None:
     res = runner.invoke(cli, ["atlas", "--help"])
     assert res.exit_code == 0 and "atlas" in res.stdout
     assert "atlas" in runner.invoke(cli, ["--help"]).stdout
+
+
+@pytest.mark.slow
+def test_a_narrowed_site_lists_each_certified_bonding_once_then_every_example_and_family(cat) -> None:
+    from overcon_cli.output.atlas.content import gather, index_rows
+
+    site = gather(cat, use_cache=False, mobilities=[2], classes=["angular"])
+    rows = index_rows(site)
+    bondings = [r.id for r in rows if r.kind == "bonding"]
+    assert len(bondings) == len(set(bondings)) == site.certified.counts()[2]["total"]
+    assert [r.kind for r in rows] == ["bonding"] * len(bondings) + ["example"] * len(
+        cat.example_manipulators
+    ) + ["family"] * len(cat.rrrs_families)

@@ -62,6 +62,7 @@ def test_catalog_choices_come_from_the_catalog(runner):
     )
 
 
+@pytest.mark.slow
 def test_enumerate_filters(runner):
     d = json.loads(runner.invoke(cli, ["enumerate", "--group", "4", "--format", "json"]).stdout)
     assert d["total"] == 23 and all(b["group"] == "sg-4" for b in d["bondings"])
@@ -109,6 +110,7 @@ def test_linear_angular_listing_and_uncertified_reasons(runner):
     assert bad and all("n - 6" in b["reason"] for b in bad if "L4" in b["id"])
 
 
+@pytest.mark.slow
 def test_compare_paper_on_stderr_in_every_format(runner):
     res = runner.invoke(cli, ["enumerate", "--compare-paper", "--format", "json"])
     assert res.exit_code == 0 and "Table 7 M = 3: computed 20, published 20 (agrees)" in res.stderr
@@ -119,6 +121,7 @@ def test_compare_paper_on_stderr_in_every_format(runner):
     assert res.exit_code == 0 and "no published table" in res.stderr
 
 
+@pytest.mark.slow
 def test_compare_paper_exit_1_when_a_count_differs(runner, catalog_copy):
     p = catalog_copy / "published_counts.yaml"
     p.write_text(p.read_text().replace("mobility: 3, count: 20", "mobility: 3, count: 21"))
@@ -126,6 +129,7 @@ def test_compare_paper_exit_1_when_a_count_differs(runner, catalog_copy):
     assert res.exit_code == 1 and "computed 20, published 21 (DIFFERS)" in res.stderr
 
 
+@pytest.mark.slow
 def test_show_a_bonding_and_a_catalog_entry(runner):
     d = json.loads(runner.invoke(cli, ["show", "sg7-M2-L3S4-e1-b", "--format", "json"]).stdout)
     assert d["relation"] == "s-point-on-bennett-axis4" and d["certification"]["certified"] is True

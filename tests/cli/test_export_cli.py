@@ -75,6 +75,7 @@ def test_export_to_stdout_and_rrrs_graph(runner, params) -> None:
     assert sorted(e["kind"] for e in doc["edges"]) == ["R", "R", "R", "SPH"]
 
 
+@pytest.mark.slow
 def test_export_mjcf_needs_no_mujoco(cat, runner, tmp_path: Path, monkeypatch, params) -> None:
     monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco would fail
     out = tmp_path / "model.xml"
@@ -95,6 +96,7 @@ def test_export_mjcf_needs_no_mujoco(cat, runner, tmp_path: Path, monkeypatch, p
     assert "motor on joint 1" in res.stderr
 
 
+@pytest.mark.slow
 def test_exported_files_load_in_mujoco(runner, tmp_path: Path, params) -> None:
     mujoco = pytest.importorskip("mujoco")
     for target, extra, nu in ((ID, ["--ground", "3"], 4), ("ex-9.1", [], 2), (params["mobile"], [], 1)):
@@ -108,6 +110,7 @@ def test_exported_files_load_in_mujoco(runner, tmp_path: Path, params) -> None:
         assert gap < 1e-9 * m.stat.extent  # qpos0 closes the loop
 
 
+@pytest.mark.slow
 def test_draw(runner, tmp_path: Path) -> None:
     from PIL import Image
 
@@ -141,6 +144,7 @@ def test_animate_bonding_and_rrrs(runner, tmp_path: Path, params) -> None:
     assert text.count("data:image/png;base64") == 3 and "http" not in text
 
 
+@pytest.mark.slow
 def test_frames_follow_motor1_through_its_range_with_the_other_motors_held(cat, params) -> None:
     from overcon_cli.kinematics.screws import closure_and_jacobian, twists
 
@@ -217,12 +221,14 @@ def _errors(params: dict[str, str], tmp: Path) -> list[tuple[list[str], str]]:
     ]
 
 
+@pytest.mark.slow
 def test_bad_input_is_one_line_and_exit_2(runner, tmp_path: Path, params) -> None:
     for args, needle in _errors(params, tmp_path):
         _one_line_error(runner.invoke(cli, args), needle)
     assert not (tmp_path / "x.xml").exists()
 
 
+@pytest.mark.slow
 def test_chosen_motors_are_driven_in_their_order(cat, runner, tmp_path: Path) -> None:
     out = tmp_path / "m.xml"
     res = runner.invoke(cli, ["export", ID, "-o", str(out), "--motors", "6,7,9,2"])
@@ -303,7 +309,7 @@ def test_rrrs_with_a_limited_range_is_exported_mid_range(cat, tmp_path: Path) ->
         ["export", ID, "-o", "{d}/x.graphml"],
         ["draw", ID, "-o", "{d}/a.png"],
         ["animate", ID, "--frames", "4", "-o", "{d}/a.gif"],
-        ["check-rrrs", "{mobile}", "--plot", "{d}/p.png"],
+        pytest.param(["check-rrrs", "{mobile}", "--plot", "{d}/p.png"], marks=pytest.mark.slow),
         ["check-rrrs", "{mobile}", "--table", "{d}/t.csv"],
         ["synth-rrrs", "new-asymmetric", "-o", "{d}/p.yaml"],
     ],

@@ -38,6 +38,8 @@ from tests.conftest import examples
 LOADERS = [pytest.param(False, id="python")]
 if StrictCSafeLoader is not None:
     LOADERS.append(pytest.param(True, id="libyaml"))
+SLOW_PYTHON_LOADERS = [pytest.param(False, id="python", marks=pytest.mark.slow), *LOADERS[1:]]
+"""The loaders, the pure-Python one marked slow (for the fuzz tests it makes slow)."""
 FUZZ = settings(
     max_examples=examples(150),
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
@@ -149,6 +151,7 @@ def test_escape_cost_bounded_by_limit() -> None:
     assert big.read <= 61 and big.scans == 0, (big.read, big.scans)
 
 
+@pytest.mark.slow
 @given(st.text(alphabet=st.characters(codec=None), max_size=200), st.integers(1, 100))
 @settings(max_examples=examples(300))
 def test_escape_property(text: str, limit: int) -> None:
@@ -172,6 +175,7 @@ def test_short_repr() -> None:
     assert short_repr(1.5) == "1.5" and short_repr(None) == "None" and short_repr(True) == "True"
 
 
+@pytest.mark.slow
 @given(st.text(max_size=300), st.one_of(st.none(), st.text(max_size=300)), st.text(max_size=600))
 @settings(max_examples=examples(200))
 def test_error_message_is_one_line(path: str, key: str | None, reason: str) -> None:
@@ -728,7 +732,7 @@ def _depth(obj: object) -> int:
     return best
 
 
-@pytest.mark.parametrize("fast", LOADERS)
+@pytest.mark.parametrize("fast", SLOW_PYTHON_LOADERS)
 @given(data=_JSON)
 @FUZZ
 def test_json_documents_round_trip(fast: bool, data: object) -> None:
@@ -832,6 +836,7 @@ def test_fuzz_yamlish_documents(fast: bool, doc: str) -> None:
     _check_outcome(parse_text, doc, "fuzz\n.yaml", fast=fast)
 
 
+@pytest.mark.slow
 @given(data=st.binary(max_size=400) | _DOCS.map(lambda s: s.encode("utf-8", "surrogatepass")))
 @FUZZ
 def test_fuzz_bytes_through_a_file(tmp_path_factory: pytest.TempPathFactory, data: bytes) -> None:
@@ -857,7 +862,7 @@ def _mutated_good(draw: st.DrawFn) -> str:
     return text
 
 
-@pytest.mark.parametrize("fast", LOADERS)
+@pytest.mark.parametrize("fast", SLOW_PYTHON_LOADERS)
 @given(doc=_mutated_good())
 @FUZZ
 def test_fuzz_mutated_params(fast: bool, doc: str) -> None:

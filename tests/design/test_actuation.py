@@ -16,6 +16,7 @@ FOUR_BAR = np.array([[0.0, 0, 0], [2, 0, 0], [2.5, 1, 0], [0, 1, 0]])
 Z = np.tile([0.0, 0, 1], (4, 1))
 
 
+@pytest.mark.slow
 def test_the_recommended_motors_of_every_ground_choice_hold_the_loop_by_an_independent_rank(catalogue):
     checked = 0
     for b in catalogue.listed():

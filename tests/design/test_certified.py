@@ -100,6 +100,7 @@ def test_linear_angular_listing_is_the_certified_set(catalogue):
     assert not any(b.mobility == 5 for b in la if b.id in listed)  # the angular block would need 7 joints
 
 
+@pytest.mark.slow
 def test_uncovered_candidates_measure_n_minus_6(cat, catalogue):
     la = [b for b in _by_class(catalogue, "linear-angular") if b.relation is None]
     assert la and all(

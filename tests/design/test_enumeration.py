@@ -46,6 +46,7 @@ def test_no_two_bondings_isomorphic(cat):
             )
 
 
+@pytest.mark.slow
 def test_every_dropped_candidate_is_isomorphic_to_a_kept_one(cat):
     """The duplicates the rule drops are real: checked with networkx, not canonical forms."""
     res = enumerate_bondings(cat)

@@ -92,6 +92,7 @@ def test_an_independent_oracle_measures_the_same(ex, k, measured):
     )
 
 
+@pytest.mark.slow
 def test_verify_reports_the_readings_and_the_construction_apart(runner):
     res = runner.invoke(cli, ["--format", "json", "verify", "ex-9.2", "ex-9.3"])
     assert res.exit_code == 1, res.output

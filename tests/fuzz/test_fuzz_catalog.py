@@ -224,6 +224,7 @@ def test_a_hostile_catalog_is_refused_in_one_line_within_a_memory_budget(name, t
     assert not (Path.cwd() / "PWNED").exists()
 
 
+@pytest.mark.slow
 def test_the_pristine_copy_passes(tmp_path):
     root = copy_catalog(tmp_path / "catalog")
     for args in COMMANDS:
@@ -231,6 +232,7 @@ def test_the_pristine_copy_passes(tmp_path):
         assert code == 0 and stderr == ""
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["pow-tower", "100k-terms", "alias-bomb"])
 def test_the_worst_mutations_in_a_real_process(name, tmp_path):
     root = copy_catalog(tmp_path / "catalog")
@@ -310,6 +312,7 @@ def _fuzzed_catalog_keeps_one_line(root: Path) -> None:
         assert res.exit_code in (0, 1) and res.stderr == "", res.stderr
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.sampled_from(["derived", "published", "idle_if"]), expression(), expression())
 def test_random_formulas_never_cost_more_than_one_line(where, lhs, rhs):
@@ -319,6 +322,7 @@ def test_random_formulas_never_cost_more_than_one_line(where, lhs, rhs):
         _fuzzed_catalog_keeps_one_line(root)
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.lists(st.tuples(st.sampled_from(FIELDS), value), min_size=1, max_size=3, unique_by=lambda c: c[0]))
 def test_random_field_values_never_cost_more_than_one_line(changes):

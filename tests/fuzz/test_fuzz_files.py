@@ -126,6 +126,7 @@ KINDS = [
 ]  # fmt: skip
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.lists(st.sampled_from(KINDS), min_size=1, max_size=8), st.sampled_from(["json", "jsonl"]))
 def test_any_mix_of_file_kinds_keeps_the_contract(zoo, picks, fmt):
@@ -136,6 +137,7 @@ def test_any_mix_of_file_kinds_keeps_the_contract(zoo, picks, fmt):
     check_batch(Outcome(res.exit_code, res.stdout, res.stderr), args, expected, fmt, must_fail)
 
 
+@pytest.mark.slow
 def test_every_kind_in_a_real_process(zoo, tmp_path):
     """The whole zoo, between good files, in a real process: JSON, JSON Lines, table."""
     args, expected = _expected(zoo, [k for k in KINDS if k not in ("good", "rigid")])
@@ -205,6 +207,7 @@ def test_a_closed_pipe_is_quiet_and_exits_141(args):
     assert p.returncode == 141 and p.stderr == b"", (p.returncode, p.stderr[-300:])
 
 
+@pytest.mark.slow
 def test_a_reader_that_leaves_mid_document_gives_141():
     """``overcon enumerate --format json | head -c 10``: the document (250 kB) is larger than the
     pipe, the reader leaves after 10 bytes. A partial write must not pass for success (exit 0)."""

@@ -17,8 +17,8 @@ from tests.fuzz.support import overcon_argv, run_watched
 COMMANDS = [
     ["catalog", "validate"],
     ["enumerate", "--mobility", "2"],
-    ["show", "sg-3"],
-    ["--format", "json", "check-rrrs", "EXAMPLE"],
+    pytest.param(["show", "sg-3"], marks=pytest.mark.slow),
+    pytest.param(["--format", "json", "check-rrrs", "EXAMPLE"], marks=pytest.mark.slow),
 ]
 KINDS = {
     "fifo": "not a regular file (a FIFO (named pipe))",

@@ -90,6 +90,7 @@ def test_an_mjcf_export_is_the_same_model_whatever_the_name(runner, tmp_path, be
     _mjcf_is_the_benign_model(data, benign_mjcf)
 
 
+@pytest.mark.slow
 @settings(max_examples=examples(15))
 @given(name=hostile_text().filter(_in_yaml))
 @example(name="-->")

@@ -400,6 +400,7 @@ def test_near_misses_are_not_mobile(fid: str) -> None:
             assert c.verdict in NOT_MOBILE, (key, eps, c.reason)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fid", FAMILY_IDS)
 @given(
     k=st.integers(-6, 6),

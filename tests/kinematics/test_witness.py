@@ -49,6 +49,7 @@ def test_the_ee_dof_is_that_of_certify_at_the_witness(catalogue):
         assert got == want, b.id
 
 
+@pytest.mark.slow
 @given(seed=st.integers(0, 2**32 - 1), scale=st.floats(1e-3, 1e3), index=st.integers(0, 144))
 def test_the_check_does_not_depend_on_placement_or_size(catalogue, seed, scale, index):
     listed = catalogue.listed()

@@ -1,4 +1,5 @@
 import networkx as nx
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -59,6 +60,7 @@ def test_canonical_form_agrees_with_networkx(k1, e1, k2, e2):
         )
 
 
+@pytest.mark.slow
 @given(kinds_st, st.integers(1, 10))
 def test_json_round_trip(ks, ee):
     lp = _loop(ks, (ee - 1) % len(ks) + 1, "equal-twist")

@@ -30,7 +30,11 @@ def _latex(runner, args):
     return res.stdout
 
 
-@pytest.mark.parametrize("args", COMMANDS, ids=lambda a: "-".join(a[:2]))
+@pytest.mark.parametrize(
+    "args",
+    [pytest.param(a, marks=pytest.mark.slow) if a[0] == "verify" else a for a in COMMANDS],
+    ids=lambda a: "-".join(a[:2]),
+)
 def test_every_latex_table_is_as_wide_as_the_text_and_wraps_its_wide_columns(runner, args, monkeypatch):
     monkeypatch.chdir(__file__.rsplit("/tests/", 1)[0])
     text = _latex(runner, args)

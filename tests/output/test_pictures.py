@@ -64,6 +64,7 @@ def ss_frames() -> list:
     return loop_frames(pts, dirs, th, 4)
 
 
+@pytest.mark.slow
 def test_animate_gif_html_and_still(tmp_path: Path, ss_frames: list) -> None:
     gif = animate_loop(ss_frames, 7, tmp_path / "m.gif", "S-S", ground_link=4)
     with Image.open(gif) as im:
@@ -131,6 +132,7 @@ def test_angle_runs_centre_each_run() -> None:
     assert -180 < 0.5 * (y.min() + y.max()) <= 180
 
 
+@pytest.mark.slow
 def test_plots_of_real_closures_mark_isolated_assemblies(cat, tmp_path: Path) -> None:
     from overcon_cli.design.rrrs_check import synthesize
     from overcon_cli.kinematics.rrrs import RRRSParams, solve

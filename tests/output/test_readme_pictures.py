@@ -30,6 +30,7 @@ def test_every_readme_picture_is_the_one_recorded_with_it():
         assert hashlib.sha256((PICTURES / name).read_bytes()).hexdigest() == rec["sha256"], name
 
 
+@pytest.mark.slow
 def test_the_rrrs_plot_is_what_the_current_code_draws():
     manifest = json.loads((PICTURES / "pictures.json").read_text(encoding="utf-8"))
     now = _make_pictures().rrrs_plot_structure()

@@ -25,6 +25,7 @@ def slow_first(context, x):
     return x
 
 
+@pytest.mark.slow
 def test_results_come_in_input_order_whatever_finishes_first():
     assert list(ordered_map(slow_first, 64, range(64), jobs=2, chunk=1)) == list(range(64))
 

@@ -6,10 +6,15 @@ site prints is the enumeration's own. Table 9 examples and the six RRRS families
 from the catalog: an example through :func:`~overcon_cli.design.subjects.resolve` (as ``overcon
 verify ex-9.N`` builds it), a family as its genuine member (the ``synth-rrrs`` defaults).
 
+The bondings of the index are the enumeration's certified ones, one row each (shown on one
+mobility and class, without the examples and families :func:`gather` adds; the slow test
+``tests/atlas/test_parts.py`` checks it on a narrowed :func:`gather`):
+
 >>> from overcon_cli.data.catalog import load_catalog
->>> site = gather(load_catalog(), use_cache=False, mobilities=[2], classes=["angular"])
->>> rows = index_rows(site)
->>> sum(r.kind == "bonding" for r in rows) == site.certified.counts()[2]["total"]
+>>> catalog = load_catalog()
+>>> certified = certify_all(enumerate_bondings(catalog, [2], ["angular"]), use_cache=False)
+>>> rows = index_rows(SiteData(catalog, certified, seed=0))
+>>> sum(r.kind == "bonding" for r in rows) == certified.counts()[2]["total"]
 True
 """
 
