@@ -90,7 +90,7 @@ def check_rrrs(
     or an output could not be written; 3 internal error; 130 interrupted (Ctrl-C); 141 output
     cut short (broken pipe).
     """
-    from overcon_cli.design.parallel import crashed_check, pool_mapper, without_samples
+    from overcon_cli.design.parallel import crashed_check, keep_freed_memory, pool_mapper, without_samples
     from overcon_cli.design.rrrs_batch import CheckSettings, check_batch
     from overcon_cli.output import views
     from overcon_cli.output.render import progress
@@ -99,6 +99,7 @@ def check_rrrs(
     if files.count(STDIN) > 1:
         raise click.UsageError("'-' (stdin) can be given once")
     settings = CheckSettings.of(st.catalog(), samples, tol)
+    keep_freed_memory()  # the checks run in this process with -j 1
     if plot_out:
         from overcon_cli.output.export import require_matplotlib
 

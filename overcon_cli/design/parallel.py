@@ -41,6 +41,7 @@ __all__ = [
     "WINDOW_PER_JOB",
     "certify_job",
     "crashed_check",
+    "keep_freed_memory",
     "ordered_map",
     "pool_mapper",
     "resolve_jobs",
@@ -96,6 +97,27 @@ def sigint_ignored() -> Iterator[None]:
         signal.signal(signal.SIGINT, old)
 
 
+def keep_freed_memory() -> None:
+    """Let this process keep the memory it frees for its next arrays (glibc's ``malloc``; elsewhere
+    nothing is done).
+
+    A check allocates and frees arrays of a few tens of kB by the hundred; by default glibc gives
+    the top of the heap back to the system as soon as 128 kB of it is free, so that nearly every
+    new array is fresh pages the kernel has to fault in and zero (a third of the time of a check
+    went there). With a trim threshold of 32 MiB (and 4 MiB of padding to each extension) the
+    heap stays mapped: the peak memory is the same, it is only not handed back between files.
+    """
+    try:
+        import ctypes
+
+        mallopt = ctypes.CDLL(None).mallopt
+    except Exception:  # no C library to ask (Windows), or not glibc's (macOS): leave it be
+        return
+    m_trim_threshold, m_top_pad = -1, -2
+    mallopt(m_trim_threshold, 32 << 20)
+    mallopt(m_top_pad, 4 << 20)
+
+
 def _power(context: int, x: int) -> int:
     return int(x**context)
 
@@ -107,6 +129,7 @@ def _init(context: Any) -> None:
     global _context
     _context = context
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    keep_freed_memory()
 
 
 def _run_chunk(fn: Callable[[Any, Any], Any], items: list[Any]) -> list[Any]:
