@@ -1,5 +1,5 @@
 """check-rrrs records pinned field by field: --tol reaches the solver, mobility, the trace CSV,
-an internal error in one input (mutants that used to survive, see the issue-8 note)."""
+an internal error in one input (each fails if the field it pins is computed otherwise)."""
 
 import csv
 import json
@@ -27,7 +27,8 @@ def good(cat, tmp_path):
 
 
 def test_check_rrrs_tol_reaches_the_solver(runner, good):
-    """Kills mutant 2: `check-rrrs --tol` is what the closure is certified against."""
+    """`check-rrrs --tol` is what the closure is certified against (the record says it, and the
+    tolerance used is never below it)."""
     res = runner.invoke(cli, ["check-rrrs", good, "--tol", "1e-6", "--format", "json"])
     assert res.exit_code == 0, res.stderr
     d = json.loads(res.stdout)[0]
@@ -38,7 +39,7 @@ def test_check_rrrs_tol_reaches_the_solver(runner, good):
 
 
 def test_json_mobility_is_zero_for_a_rigid_linkage(runner, tmp_path, good):
-    """Kills O2: the record's mobility is 1 for a mobile linkage and 0 otherwise."""
+    """The record's mobility is 1 for a mobile linkage and 0 otherwise."""
     rigid = _write(tmp_path, "rigid.yaml", RIGID)
     out = json.loads(runner.invoke(cli, ["check-rrrs", good, rigid, "--format", "json"]).stdout)
     assert [(r["verdict"], r["mobile"], r["mobility"]) for r in out] == [
@@ -48,7 +49,7 @@ def test_json_mobility_is_zero_for_a_rigid_linkage(runner, tmp_path, good):
 
 
 def test_trace_csv_is_rectangular_and_flags_closed_samples(runner, tmp_path, good):
-    """Kills O3: every trace row has the header's 7 cells; closed is 0/1 and, for a linkage that
+    """Every trace row has the header's 7 cells; closed is 0/1 and, for a linkage that
     turns fully, every sample of every branch is closed."""
     rigid = _write(tmp_path, "rigid.yaml", RIGID)
     t = tmp_path / "t.csv"
@@ -64,7 +65,7 @@ def test_trace_csv_is_rectangular_and_flags_closed_samples(runner, tmp_path, goo
 
 
 def test_an_internal_error_in_one_input_is_exit_3_and_the_batch_goes_on(runner, tmp_path, good, monkeypatch):
-    """Kills O4: a bug while checking one file is that file's internal error: exit 3, not 2."""
+    """A bug while checking one file is that file's internal error: exit 3, not 2."""
     bad = _write(tmp_path, "boom.yaml", RIGID)
     real = rrrs_check.check_params
 

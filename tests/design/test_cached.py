@@ -167,7 +167,7 @@ def test_a_resealed_mutation_of_a_claim_is_refused_by_the_schema_or_the_witness(
     assert res.exit_code == 0 and _same(res.stdout, out), (key, path, value)
 
 
-# ----------------------------------------------------------------------------- the cases of issue 20
+# ------------------------------------------- tampered entries, resealed (the cases listed in issue 20)
 
 
 def _first(doc, certified):
@@ -190,7 +190,7 @@ def _first(doc, certified):
         ("an ee joint as a float", True, ("witness", "ee_link", 0), float),
     ],
 )
-def test_the_tampered_caches_of_issue_20_are_not_believed(
+def test_a_tampered_cache_entry_with_a_valid_seal_is_not_believed_and_is_replaced(
     reference, runner, tmp_path, case, certified, path, value
 ):
     out, name, doc = reference

@@ -7,14 +7,14 @@ from overcon_cli.kinematics.se3 import legs
 
 
 def test_ground_links_are_reduced_by_the_mirror_through_the_ee_link(catalogue):
-    """Kills 7a: sg4-M2-P4P3-e2 (ee link 2 in the middle of the P4 block) is mirror-symmetric about
+    """sg4-M2-P4P3-e2 (ee link 2 in the middle of the P4 block) is mirror-symmetric about
     it, so links 1~3, 4~7, 5~6 are the same ground: three choices, not six."""
     c = catalogue.certifications["sg4-M2-P4P3-e2"]
     assert [g.ground for g in c.ground_choices] == [1, 4, 5]
 
 
 def test_ground_choices_are_one_per_orbit(catalogue):
-    """Kills 7a and 7b on every certified bonding: the listed grounds are pairwise inequivalent and
+    """On every certified bonding the listed grounds are pairwise inequivalent and
     their orbits under the ee-fixing symmetries cover every other link."""
     for b in catalogue.listed():
         ee = b.loop.ee_link
@@ -39,7 +39,7 @@ def _plucker_rank(axes, leg):
 
 
 def test_leg_redundant_is_a_dependent_leg(catalogue):
-    """Kills O1: leg_redundant says whether the leg's screws are dependent: the combinatorial rule
+    """leg_redundant says whether the leg's screws are dependent: the combinatorial rule
     of the angular blocks and an SVD of the witness lines agree with it, and both values occur."""
     seen = set()
     for b in (b for b in catalogue.listed() if b.groups[0].cls == "angular"):

@@ -20,7 +20,7 @@ def _eq26(a24, s, al24, al46, a13=0.3, phi=17.0):
 
 
 def test_membership_excludes_the_idle_sub_families(cat):
-    """Kills 6b: member_of names genuine-motion families only. Eq. (26) at alpha46 = alpha24
+    """member_of names genuine-motion families only. Eq. (26) at alpha46 = alpha24
     meets new-asymmetric's derived conditions and its idle_if set; it is idle and in no family."""
     idle = _eq26(1.0, 0.8, 40, 40)
     fam = cat.family("new-asymmetric")

@@ -32,8 +32,9 @@ def test_shaky_loop_instantaneous_one_finite_zero(seed):
     assert not oracle.check(cert.to_witness(pts, dirs, 1)).ok
 
 
-def test_mutant_finite_equals_instantaneous_is_caught(monkeypatch):
-    """The shaky test is what stops 'finite mobility := instantaneous mobility'."""
+def test_taking_instantaneous_for_finite_mobility_would_certify_the_shaky_6r(monkeypatch):
+    """The shaky 6R is what stops 'finite mobility := instantaneous mobility': with that rule it is
+    no longer rejected."""
     monkeypatch.setattr(cert, "finite_mobility", lambda inst, paths: inst)
     pts, dirs = shaky_6r(0)
     with pytest.raises(AssertionError):

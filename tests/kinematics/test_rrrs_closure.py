@@ -473,8 +473,11 @@ def test_idle_cases_are_idle() -> None:
     _check_idle_cases()
 
 
-def test_mutant_without_every_hinge_rule_is_caught(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Dropping the rule (no hinge is ever locked) turns the idle cases mobile: the check fails."""
+def test_without_the_every_hinge_must_move_rule_the_idle_cases_would_be_called_mobile(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Dropping the rule (no hinge is ever locked) turns the idle cases mobile: the idle check fails, so
+    it is the rule, not the sampling, that keeps them idle."""
     monkeypatch.setattr(branches, "locked_hinges", lambda *args: ())
     with pytest.raises(AssertionError):
         _check_idle_cases()

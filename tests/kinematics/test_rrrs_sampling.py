@@ -19,8 +19,9 @@ FAMILY_IDS = tuple(f.id for f in CAT.rrrs_families)
 
 
 def test_fallback_motion_needs_two_consecutive_closed_samples():
-    """Kills 3a (isolated samples count) and 3b (three needed): branches._runs, the motion taken
-    from certified samples when the algebraic closure set does not certify everywhere."""
+    """branches._runs, the motion taken from certified samples when the algebraic closure set does
+    not certify everywhere, needs two consecutive closed samples: an isolated one does not count, a
+    pair is enough (a third is not required)."""
     n = 16
     theta = closure.sample_grid(n)
     step = 2 * math.pi / n
@@ -41,8 +42,9 @@ def test_fallback_motion_needs_two_consecutive_closed_samples():
 
 @pytest.mark.parametrize("fid", FAMILY_IDS)
 def test_joint_ranges_at_the_fewest_samples_match_a_fine_grid(fid):
-    """Kills 3c (CERT_POINTS 62 -> 2): the fixed interior points make the reported hinge ranges
-    nearly independent of --samples (the CLI allows 8). Unmutated: <= 2.9 deg; mutant: >= 28 deg."""
+    """The fixed interior points make the reported hinge ranges nearly independent of --samples
+    (the CLI allows 8): within 2.9 deg of a fine grid; with 2 points instead of CERT_POINTS = 62
+    they were >= 28 deg off."""
     p = rrrs_check.synthesize(CAT, fid)
     ref = closure.solve(p, samples=36000)
     for n in (8, 9, 12):
@@ -68,7 +70,7 @@ def test_a_far_frame_shift_changes_no_tolerance(fid):
 
 
 def test_bounded_arithmetic_covers_its_own_rounding():
-    """Kills O6: Bounded's error bound contains the exact rounding error of +, - and *."""
+    """Bounded's error bound contains the exact rounding error of +, - and *."""
     rng = np.random.default_rng(0)
     rounded = 0
     for _ in range(500):
