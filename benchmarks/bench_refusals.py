@@ -29,7 +29,7 @@ from overcon_cli.data.safe_yaml import parse_text, read_document
 from overcon_cli.model.errors import InputError, escape_for_line
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from tests.fuzz.test_fuzz_catalog import COMMANDS, HOSTILE, copy_catalog
+from tests.hardening.test_fuzz_catalog import COMMANDS, HOSTILE, copy_catalog
 
 
 def _median_s(fn: Callable[[], object], k: int = 5) -> float:

@@ -6,7 +6,7 @@ Hypothesis profiles (``HYPOTHESIS_PROFILE``):
   no deadline (a loaded machine must not turn a slow example into a failure) and no example
   database (nothing a previous run found changes what this one runs);
 * ``explore``: random, 50 times as many examples as a test asks for, and the example database
-  on, for long local hunts (``HYPOTHESIS_PROFILE=explore pytest tests/fuzz -p no:xdist``). A
+  on, for long local hunts (``HYPOTHESIS_PROFILE=explore pytest tests/hardening -p no:xdist``). A
   counterexample found that way is pinned with ``@example`` in its test.
 """
 

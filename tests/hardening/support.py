@@ -3,7 +3,7 @@ text, and strict readers for every document the tool writes.
 
 A signal is sent when a file (stdout, stderr or another output) first holds given bytes: an
 event, never a time, so a loaded machine stops the run at the same point. Time limits here are
-hang guards only (:data:`~tests.fuzz.support.HANG_GUARD_S`).
+hang guards only (:data:`~tests.hardening.fuzz_support.HANG_GUARD_S`).
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from pathlib import Path
 
 from hypothesis import strategies as st
 
-from tests.fuzz.support import HANG_GUARD_S, overcon_argv
+from tests.hardening.fuzz_support import HANG_GUARD_S, overcon_argv
 from tests.parallel.test_jobs_cli import _session_alive as session_alive
 
 __all__ = [

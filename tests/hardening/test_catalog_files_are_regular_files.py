@@ -12,7 +12,7 @@ import shutil
 import pytest
 
 from overcon_cli.data.catalog import FILES, default_root
-from tests.fuzz.support import overcon_argv, run_watched
+from tests.hardening.fuzz_support import overcon_argv, run_watched
 
 COMMANDS = [
     ["catalog", "validate"],

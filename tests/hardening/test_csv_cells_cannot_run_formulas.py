@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 
 from overcon_cli.cli import cli
 from overcon_cli.model.text import csv_cell
-from tests.fuzz.support import good_documents, yaml_quote
+from tests.hardening.fuzz_support import good_documents, yaml_quote
 
 TRIGGERS = ("=", "+", "-", "@", "\t", "\r")
 NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")

@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 from overcon_cli.cli import cli
 from overcon_cli.design.rrrs_batch import expand_inputs
 from tests.conftest import examples
-from tests.fuzz.support import good_documents
+from tests.hardening.fuzz_support import good_documents
 
 DEPTH = 1200  # beyond the recursion limit (1000), within PATH_MAX for one-letter names
 WITH_FILES = (0, 600, DEPTH - 1)

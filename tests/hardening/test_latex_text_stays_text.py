@@ -12,7 +12,7 @@ import pytest
 
 from overcon_cli.cli import cli
 from overcon_cli.output.latex import latex_conditions, latex_notation
-from tests.fuzz.support import good_documents, yaml_quote
+from tests.hardening.fuzz_support import good_documents, yaml_quote
 from tests.hardening.support import HOSTILE_NAMES
 
 INJECTION = "\\input{no-such-file-overcon} }{ $ % & # _ ^ ~ \\\\ \\x"

@@ -20,7 +20,7 @@ import pytest
 
 from overcon_cli.cli import cli
 from overcon_cli.cli.signals import EXIT_TERMINATED, Terminated
-from tests.fuzz.support import good_documents
+from tests.hardening.fuzz_support import good_documents
 from tests.hardening.support import run_stopped
 
 TERMINATED = b"overcon: terminated\n"
@@ -123,8 +123,8 @@ def test_a_sigterm_in_a_command_is_exit_143_one_line_and_a_closed_document(runne
             os.kill(os.getpid(), signal.SIGTERM)  # the handler the command group installed
         return real(*a, **k)
 
+    good, _ = good_documents()[0]  # before the patch: computed afresh, it runs check-rrrs too
     monkeypatch.setattr(rrrs_check, "check_input", second_is_terminated)
-    good, _ = good_documents()[0]
     paths = []
     for i in range(3):
         (tmp_path / f"p{i}.yaml").write_text(good)

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from overcon_cli.output.render import is_terminal
-from tests.fuzz.support import HANG_GUARD_S, good_documents, overcon_argv
+from tests.hardening.fuzz_support import HANG_GUARD_S, good_documents, overcon_argv
 
 COMMANDS = {
     "check-rrrs": ["-v", "--format", "json", "check-rrrs", "--samples", "360", "good.yaml", "missing.yaml"],

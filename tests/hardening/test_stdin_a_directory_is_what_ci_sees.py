@@ -9,7 +9,7 @@ import os
 import subprocess
 from pathlib import Path
 
-from tests.fuzz.support import HANG_GUARD_S, overcon_argv
+from tests.hardening.fuzz_support import HANG_GUARD_S, overcon_argv
 
 README = Path(__file__).parents[2] / "README.md"
 

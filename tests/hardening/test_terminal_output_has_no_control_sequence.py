@@ -60,7 +60,7 @@ def test_terminal_text_holds_nothing_a_terminal_acts_on(text):
 
 @pytest.mark.parametrize("fmt", ["json", "graphml", "gml", "dot", "mjcf"])
 def test_an_export_to_stdout_sends_no_control_sequence(runner, tmp_path, fmt):
-    from tests.fuzz.support import good_documents, yaml_quote
+    from tests.hardening.fuzz_support import good_documents, yaml_quote
 
     body = good_documents()[1][0].split("\n", 1)[1]
     path = tmp_path / "p.yaml"

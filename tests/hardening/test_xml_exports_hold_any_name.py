@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 
 from overcon_cli.cli import cli
 from tests.conftest import examples
-from tests.fuzz.support import good_documents, yaml_quote
+from tests.hardening.fuzz_support import good_documents, yaml_quote
 from tests.hardening.support import HOSTILE_NAMES, hostile_text
 
 BONDING = "sg4-M2-P3P4-e1"

@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 
 from overcon_cli.cli import cli
 from overcon_cli.design.rrrs_check import display_path
-from tests.fuzz.support import (
+from tests.hardening.fuzz_support import (
     CONTROL,
     FUZZ,
     HANG_GUARD_S,

@@ -25,7 +25,14 @@ from hypothesis import strategies as st
 
 from overcon_cli.cli import cli
 from overcon_cli.data.catalog import FILES, default_root
-from tests.fuzz.support import CONTROL, FUZZ, HANG_GUARD_S, good_documents, overcon_argv, run_watched
+from tests.hardening.fuzz_support import (
+    CONTROL,
+    FUZZ,
+    HANG_GUARD_S,
+    good_documents,
+    overcon_argv,
+    run_watched,
+)
 
 COMMANDS = (["catalog", "validate"], ["enumerate", "--mobility", "2"])
 PEAK_BYTES = 64 << 20

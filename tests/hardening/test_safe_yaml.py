@@ -1,6 +1,6 @@
-"""Tests of safe_yaml: every rule, plus fuzzing (pytest + hypothesis; the whole file runs in < 10 s).
+"""Tests of safe_yaml: every rule, plus fuzzing (pytest + hypothesis).
 
-Run: ``cd /work/scratch/hostile && /work/main/.venv/bin/python -m pytest -q test_safe_yaml.py``
+Run: ``pytest -q tests/hardening/test_safe_yaml.py -p no:xdist``
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Hypothesis builds batches of documents (good files, harmless variants of them that must keep
 their verdict, values replaced by hostile scalars, random text and bytes, structural attacks)
-under hostile file names, and checks the batch contract of :mod:`tests.fuzz.support` in JSON,
+under hostile file names, and checks the batch contract of :mod:`tests.hardening.fuzz_support` in JSON,
 JSON Lines, table and CSV output (in process, through ``click.testing.CliRunner``).
 """
 
@@ -19,7 +19,15 @@ from hypothesis import strategies as st
 
 from overcon_cli.cli import cli
 from overcon_cli.kinematics.rrrs import NUMERIC_KEYS
-from tests.fuzz.support import FUZZ, SAMPLES, Outcome, check_batch, good_documents, write_batch, yaml_quote
+from tests.hardening.fuzz_support import (
+    FUZZ,
+    SAMPLES,
+    Outcome,
+    check_batch,
+    good_documents,
+    write_batch,
+    yaml_quote,
+)
 
 HOSTILE_SCALARS = [
     "1e308",
