@@ -1,5 +1,5 @@
-"""Arithmetic formulas of the catalog (``lhs = rhs``), checked once and evaluated by a small
-tree walker (nothing is ever handed to ``eval``).
+"""Arithmetic formulas of the catalog (``lhs = rhs``), checked once and turned into nested Python
+functions by a small tree walker (nothing is ever handed to ``eval``).
 
 Only numbers, the names a caller allows, ``+ - * /``, powers with a small constant integer
 exponent, unary signs and the one-argument functions ``sqrt sin cos tan abs`` are accepted; a
@@ -24,6 +24,7 @@ import ast
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 __all__ = ["MAX_CHARS", "MAX_NODES", "Formula"]
@@ -106,19 +107,26 @@ def _check(tree: ast.Expression, allowed: frozenset[str]) -> frozenset[str]:
     return frozenset(names)
 
 
-def _eval(node: ast.expr, env: Mapping[str, Any]) -> Any:
-    """Evaluate on floats, or on any number-like values (``+ - *`` and integer powers)."""
+def _compile(node: ast.expr) -> Callable[[Mapping[str, Any]], Any]:
+    """``node`` as a function of the values, on floats or on any number-like values (``+ - *``
+    and integer powers): the tree is walked once, when the formula is first evaluated."""
     if isinstance(node, ast.BinOp):
-        return _BIN[type(node.op)](_eval(node.left, env), _eval(node.right, env))
+        op, left, right = _BIN[type(node.op)], _compile(node.left), _compile(node.right)
+        return lambda env: op(left(env), right(env))
     if isinstance(node, ast.UnaryOp):
-        v = _eval(node.operand, env)
-        return -v if isinstance(node.op, ast.USub) else v
+        operand = _compile(node.operand)
+        if isinstance(node.op, ast.USub):
+            return lambda env: -operand(env)
+        return operand
     if isinstance(node, ast.Call):
-        return _FUNCS[node.func.id](_eval(node.args[0], env))  # type: ignore[attr-defined]
+        fn, arg = _FUNCS[node.func.id], _compile(node.args[0])  # type: ignore[attr-defined]
+        return lambda env: fn(arg(env))
     if isinstance(node, ast.Name):
-        return env[node.id]
+        name = node.id
+        return lambda env: env[name]
     v = node.value  # type: ignore[attr-defined]
-    return v if type(v) is int else float(v)
+    const = v if type(v) is int else float(v)
+    return lambda env: const
 
 
 @dataclass(frozen=True)
@@ -158,10 +166,19 @@ class Formula:
                 return False
         return True
 
+    @cached_property
+    def _fn(self) -> Callable[[Mapping[str, Any]], Any]:
+        return _compile(self._tree)
+
+    def __getstate__(self) -> dict[str, Any]:
+        state = dict(self.__dict__)
+        state.pop("_fn", None)  # compiled again where it is used (a function does not pickle)
+        return state
+
     def value(self, values: Mapping[str, Any]) -> Any:
         """``lhs - rhs`` at ``values`` (floats, or number-like values for a polynomial formula);
         raises ``ArithmeticError``/``ValueError`` off its domain."""
-        return _eval(self._tree, values)
+        return self._fn(values)
 
     def residual(self, values: Mapping[str, float]) -> float:
         """``lhs - rhs`` at ``values``, or ``inf`` where the formula cannot be evaluated."""

@@ -101,6 +101,12 @@ class Terms:
         r4 = C24 * h - a57 * C46 - a35
         return cls(a24, a35, a46, a57, a68, h, R, S24, C24, S46, C46, r3, r4)
 
+    @cached_property
+    def abcde(self) -> dict[str, Precise]:
+        """A..E of Eq. (24) over the link scale (formed once: the closure and the record both
+        ask; never change them)."""
+        return _abcde(self)
+
 
 # ------------------------------------------------------------------------------ polynomials
 
@@ -132,7 +138,7 @@ def _abcde(t: Terms) -> dict[str, Precise]:
 
 def _f_poly(t: Terms) -> TrigPoly:
     """F(psi) of Eq. (24) with alpha = R sin psi, beta = R cos psi."""
-    k = _abcde(t)
+    k = t.abcde
     R2 = t.R * t.R
     half = pr.precise(0.5)
     coefs = (k["E"] + half * k["A"] * R2, k["C"] * t.R, k["B"] * t.R, -half * k["A"] * R2, half * k["D"] * R2)
@@ -168,7 +174,7 @@ def coefficients(p: RRRSParams) -> dict[str, float]:
     ip = intrinsic(p)
     L = pr.sqrt(ip.L2)
     dims = {"A": 2, "B": 3, "C": 3, "D": 2, "E": 4}
-    return {k: float(v.v * L ** dims[k]) for k, v in _abcde(structure(ip).terms).items()}
+    return {k: float(v.v * L ** dims[k]) for k, v in structure(ip).terms.abcde.items()}
 
 
 def overconstraint(p: RRRSParams, alpha13: FloatArray | float) -> FloatArray:

@@ -196,13 +196,15 @@ def _trace_arc(
     if not arc.full:
         off_e[0], off_e[-1] = 0.0, arc.length
     where = np.searchsorted(off_s, off_e, side="right")
-    pts = np.insert(theta[idx], where, extra)
     a35 = np.insert(at_samples[0][idx], where, e35)
     a57 = np.insert(at_samples[1][idx], where, e57)
     angles = {"alpha35": a35, "alpha57": a57}
     ranges = _ranges(arc, angles)
     small = [key for key in ("alpha35", "alpha57") if LOCK_FLOOR < ranges[key][1] - ranges[key][0] < SUSPECT]
-    noise = _data_noise(p, st, pts, branch_labels(cs, k, pts), a35, a57, small) if small else {}
+    noise: dict[str, float] = {}
+    if small:
+        pts = np.insert(theta[idx], where, extra)
+        noise = _data_noise(p, st, pts, branch_labels(cs, k, pts), a35, a57, small)
     return _ArcTrace(arc, cert_ok, ranges, noise)
 
 

@@ -131,9 +131,13 @@ def w_vector(p: RRRSParams, g: Geo, c57: FloatArray, s57: FloatArray) -> tuple[V
     W, dW : Vec
         The reach of the chain beyond hinge 2 and its derivative by alpha57.
     """
-    W = (p.a46 + p.a68 * c57, p.a57 * g.fy + p.a68 * g.fz * s57, p.a57 * g.fz - p.a68 * g.fy * s57)
     dW = (-p.a68 * s57, p.a68 * g.fz * c57, -p.a68 * g.fy * c57)
-    return W, dW
+    return _reach(p, g, c57, s57), dW
+
+
+def _reach(p: RRRSParams, g: Geo, c57: FloatArray, s57: FloatArray) -> Vec:
+    """W(alpha57) of :func:`w_vector` alone."""
+    return (p.a46 + p.a68 * c57, p.a57 * g.fy + p.a68 * g.fz * s57, p.a57 * g.fz - p.a68 * g.fy * s57)
 
 
 def rot_u(g: Geo, v: Vec, c: FloatArray, s: FloatArray) -> Vec:
@@ -198,22 +202,20 @@ def _closed_form57(
     ``P`` and ``Q`` are evaluated from ``p``'s own floats (the case and the conditioning of the
     two equations come from ``st``, scale-free).
     """
+    if st.case in ("a68=0", "coaxial-23"):
+        return [np.zeros_like(al)]
     h = p.h
     r3 = p.R**2 + h * h + p.a24**2 + p.a35**2 - p.a46**2 - p.a57**2 - p.a68**2 - 2 * p.a35 * h * g.c24
     r4 = g.c24 * h - p.a57 * g.c46 - p.a35
-    P = r3 - 2 * p.a35 * g.s24 * al - 2 * p.a24 * be
-    Q = g.s24 * al + r4
-    sign = np.where(labels == 0, 1.0, -1.0)
-    if st.case in ("a68=0", "coaxial-23"):
-        return [np.zeros_like(al)]
     if st.case == "a46=0":
-        s = np.clip(Q / (p.a68 * g.s46), -1.0, 1.0)
-        return [np.asarray(np.arctan2(s, sign * np.sqrt(1.0 - s * s)))]
+        s = np.clip((g.s24 * al + r4) / (p.a68 * g.s46), -1.0, 1.0)
+        return [np.asarray(np.arctan2(s, np.where(labels == 0, 1.0, -1.0) * np.sqrt(1.0 - s * s)))]
+    P = r3 - 2 * p.a35 * g.s24 * al - 2 * p.a24 * be
     if st.case == "S46=0":
         c = np.clip(P / (2 * p.a46 * p.a68), -1.0, 1.0)
-        return [np.asarray(np.arctan2(sign * np.sqrt(1.0 - c * c), c))]
+        return [np.asarray(np.arctan2(np.where(labels == 0, 1.0, -1.0) * np.sqrt(1.0 - c * c), c))]
     c = P / (2 * p.a46 * p.a68)
-    s = Q / (p.a68 * g.s46)
+    s = (g.s24 * al + r4) / (p.a68 * g.s46)
     err_c, err_s = st.conditioning
     if max(err_c, err_s) <= AMBIGUOUS:
         return [np.asarray(np.arctan2(s, c))]
@@ -408,8 +410,7 @@ def solve_points(
     xs, rs = [], []
     for a57 in _closed_form57(p, st, g, labels, al, be):
         c57, s57 = np.cos(a57), np.sin(a57)
-        W, _ = w_vector(p, g, c57, s57)
-        a35 = _alpha35(g, W, T)
+        a35 = _alpha35(g, _reach(p, g, c57, s57), T)
         res = _residual(p, _unit_vectors(p, t13, (np.sin(a35), np.cos(a35)), (s57, c57)), th.shape)
         bad = np.flatnonzero(res > floor)
         if bad.size:

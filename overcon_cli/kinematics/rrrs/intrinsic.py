@@ -107,8 +107,20 @@ class Intrinsic:
         Returns
         -------
         dict of str to Precise
-            ``a13 a24 a35 a46 a57 a68 zc h R S24 C24 S46 C46``.
+            ``a13 a24 a35 a46 a57 a68 zc h R S24 C24 S46 C46`` (a new dict; the values are shared
+            between the calls: never change them).
         """
+        return dict(self._signed_data if normalize_signs else self._data)
+
+    @cached_property
+    def _data(self) -> dict[str, Precise]:
+        return self._make_data(normalize_signs=False)
+
+    @cached_property
+    def _signed_data(self) -> dict[str, Precise]:
+        return self._make_data(normalize_signs=True)
+
+    def _make_data(self, *, normalize_signs: bool) -> dict[str, Precise]:
         vals = self.values()
         al24, al46 = self.alpha24, self.alpha46
         if normalize_signs:
