@@ -1,5 +1,6 @@
 """Command-line conventions: help, options anywhere, refusals, exit codes, show, filters."""
 
+import fnmatch
 import json
 import re
 
@@ -63,30 +64,40 @@ def test_catalog_choices_come_from_the_catalog(runner):
 
 
 @pytest.mark.slow
-def test_enumerate_filters(runner):
-    d = json.loads(runner.invoke(cli, ["enumerate", "--group", "4", "--format", "json"]).stdout)
-    assert d["total"] == 23 and all(b["group"] == "sg-4" for b in d["bondings"])
-    d = json.loads(
-        runner.invoke(cli, ["enumerate", "--column", "b", "--mobility", "3", "--format", "json"]).stdout
-    )
-    assert d["total"] == 5 and {b["column"] for b in d["bondings"]} == {"b"}
-    d = json.loads(runner.invoke(cli, ["enumerate", "--id", "sg1-M2-*", "--format", "json"]).stdout)
-    assert [b["id"] for b in d["bondings"]] == ["sg1-M2-S3S4-e1", "sg1-M2-S4S3-e1", "sg1-M2-S4S3-e2"]
-    assert d["paper"] == []  # a filtered listing is not compared with the published counts
+def test_enumerate_filters_select_the_matching_bondings_of_the_whole_listing(runner):
+    def ids(*flags: str) -> tuple[int, list[str], dict]:
+        d = json.loads(runner.invoke(cli, ["enumerate", *flags, "--format", "json"]).stdout)
+        return d["total"], [b["id"] for b in d["bondings"]], d
+
+    every = json.loads(runner.invoke(cli, ["enumerate", "--format", "json"]).stdout)["bondings"]
+    for flags, keep in (
+        (["--group", "4"], lambda b: b["group"] == "sg-4"),
+        (["--column", "b", "--mobility", "3"], lambda b: b["column"] == "b" and b["mobility"] == 3),
+        (["--id", "sg1-M2-*"], lambda b: fnmatch.fnmatchcase(b["id"], "sg1-M2-*")),
+    ):
+        total, got, d = ids(*flags)
+        expected = [b["id"] for b in every if keep(b)]
+        assert got == expected and total == len(expected) > 0, flags
+        assert d["paper"] == []  # a filtered listing is not compared with the published counts
 
 
-def test_enumerate_json_carries_certification_and_ee_dof(runner):
+def test_enumerate_json_carries_certification_and_ee_dof(runner, cat):
     d = json.loads(
         runner.invoke(cli, ["enumerate", "--mobility", "4", "--format", "json", "--ground"]).stdout
     )
     b = d["bondings"][0]
     assert b["certified"] is True and b["reason"] is None and isinstance(b["ee_dof"], int)
     assert all("ee_dof" in g and "leg_redundant" in g for g in b["ground_choices"])
-    assert d["ee_full"]["4"] == {"bondings": 32, "ee_full": 20}
+    m4 = [r for r in d["bondings"] if r["mobility"] == 4]
+    assert d["ee_full"]["4"] == {"bondings": len(m4), "ee_full": sum(r["ee_dof"] == 4 for r in m4)}
+    assert len(m4) == next(r.count for r in cat.published_counts if r.table == 7 and r.mobility == 4)
 
 
 @pytest.mark.slow
+@pytest.mark.regression_snapshot
 def test_linear_angular_listing_and_uncertified_reasons(runner):
+    """Regression snapshot: 53 is the count the rule gave when this test was written (Table 8 is not
+    in the copy, so no published figure checks it); a change here must be explained."""
     d = json.loads(
         runner.invoke(cli, ["enumerate", "--conditions", "linear-angular", "--format", "json"]).stdout
     )

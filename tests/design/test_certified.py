@@ -52,10 +52,35 @@ def test_angular_ee_dof_matches_the_leg_rule_on_every_ground_link(catalogue):
         assert c.ee_dof == max(g.ee_dof for g in c.ground_choices)
 
 
-def test_how_many_bondings_give_the_end_effector_its_full_mobility(catalogue):
+def _ee_shortfall_table(catalogue, shortfall):
+    """``table[M][k]``: how many angular bondings of mobility M give the end effector M - k DoF at
+    best, ``shortfall(b)`` being that k."""
     table = defaultdict(Counter)
     for b in _by_class(catalogue, "angular"):
-        table[b.mobility][b.mobility - catalogue.certifications[b.id].ee_dof] += 1
+        table[b.mobility][shortfall(b)] += 1
+    return table
+
+
+def _shortfall_by_the_leg_rule(b) -> int:
+    """M minus the best ee DoF over every link but the ee link as ground, by the leg rule alone."""
+    ee = b.loop.ee_link
+    best = max(
+        b.mobility - sum(_nu(leg, b.blocks) for leg in legs(b.n, ee, g)) for g in range(1, b.n + 1) if g != ee
+    )
+    return b.mobility - best
+
+
+def test_the_ee_dof_counts_are_what_the_leg_rule_counts_over_every_ground_link(catalogue):
+    certified = _ee_shortfall_table(catalogue, lambda b: b.mobility - catalogue.certifications[b.id].ee_dof)
+    assert certified == _ee_shortfall_table(catalogue, _shortfall_by_the_leg_rule)
+
+
+@pytest.mark.regression_snapshot
+def test_how_many_bondings_give_the_end_effector_its_full_mobility(catalogue):
+    """Regression snapshot: the figures the rule gave when this test was written (the README's
+    row "end effector gets M DoF": 12 / 20 / 20 / 12, 64 in all); a change here must be explained.
+    The independent check is the test above (the leg rule)."""
+    table = _ee_shortfall_table(catalogue, lambda b: b.mobility - catalogue.certifications[b.id].ee_dof)
     # 28 of the 92 never give the end effector M DoF; four of them give M - 2
     assert sum(c[0] for c in table.values()) == 64
     assert table[5][2] == 4 and table[2][0] == 12 and table[3][0] == 20

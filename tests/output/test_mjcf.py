@@ -59,7 +59,8 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_every_angular_bonding_is_driven_and_the_quick_ones_are_among_them() -> None:
-    assert len(ANGULAR) == 92 and set(QUICK) <= set(ANGULAR)
+    table7 = sum(r.count for r in load_catalog().published_counts if r.table == 7 and r.mobility)
+    assert len(ANGULAR) == table7 and set(QUICK) <= set(ANGULAR)
     assert {i.split("-")[1] for i in QUICK} == {"M2", "M3", "M4", "M5"}
 
 
