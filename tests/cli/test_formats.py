@@ -1,4 +1,11 @@
-"""Every command in every output format: real output, or a one-line refusal before any work."""
+"""Every command in every output format: real output and its documented exit code, or a one-line
+refusal (exit 2) before any work.
+
+The exit codes are the README's (section "Exit codes", and the module docstring of
+:mod:`overcon_cli.cli.app`): 0 done and every check passed, 1 a check did not pass, 2 bad input
+(in a batch 2 wins over 1). :data:`EXIT` pins the code of each command of the matrix, whatever the
+format; a format a command does not offer is exit 2.
+"""
 
 import csv
 import io
@@ -38,11 +45,35 @@ def commands(files):
         "enumerate": ["enumerate", "--mobility", "2"],
         "show": ["show", "sg4-M2-P3P4-e1"],
         "verify": ["verify", "sg4-M2-P3P4-e1", "sg-3", "--trials", "1"],
-        "check-rrrs": ["check-rrrs", good, rigid, bad, "--samples", "72"],
+        "verify uncertified": ["verify", UNCERTIFIED, "--trials", "1"],
+        "check-rrrs mobile": ["check-rrrs", good, "--samples", "72"],
+        "check-rrrs rigid": ["check-rrrs", rigid, "--samples", "72"],
+        "check-rrrs bad": ["check-rrrs", bad, "--samples", "72"],
+        "check-rrrs batch": ["check-rrrs", good, rigid, bad, "--samples", "72"],
         "synth-rrrs": ["synth-rrrs", "new-asymmetric"],
     }
 
 
+UNCERTIFIED = "sg5-M2-L4P3-e1"
+"""A candidate the rule gives and the numerics do not certify (it measures n - 6)."""
+EXIT = {
+    "catalog list": 0,
+    "catalog show": 0,
+    "catalog validate": 0,
+    "mobility": 0,
+    "enumerate": 0,
+    "show": 0,
+    "verify": 0,  # every loop certified
+    "verify uncertified": 1,  # a loop not certified
+    "check-rrrs mobile": 0,
+    "check-rrrs rigid": 1,  # a linkage not mobile
+    "check-rrrs bad": 2,  # a file that is not valid YAML
+    "check-rrrs batch": 2,  # mobile, rigid and bad: 2 wins over 1
+    "synth-rrrs": 0,
+}
+"""The documented exit code of each command of the matrix, in every format it offers."""
+REFUSED = 2
+"""The exit code of a format the command does not offer."""
 BATCH = {"verify", "check-rrrs"}
 SYNTH_FORMATS = {"table", "json"}
 
@@ -50,33 +81,29 @@ SYNTH_FORMATS = {"table", "json"}
 def _allowed(name, fmt):
     if name == "synth-rrrs":
         return fmt in SYNTH_FORMATS
-    return fmt not in ("junit", "github") or name in BATCH
+    return fmt not in ("junit", "github") or name.split()[0] in BATCH
+
+
+def _refused(res, fmt) -> None:
+    assert res.exit_code == REFUSED and res.stdout == ""
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and f"--format {fmt} is not available" in lines[0]
+
+
+def test_the_exit_table_covers_the_matrix_and_every_documented_outcome():
+    assert set(EXIT) == set(commands(("g", "r", "b")))
+    assert set(EXIT.values()) == {0, 1, 2}
 
 
 @pytest.mark.parametrize("fmt", FORMATS)
-@pytest.mark.parametrize(
-    "name",
-    [
-        "catalog list",
-        "catalog show",
-        "catalog validate",
-        "mobility",
-        "enumerate",
-        "show",
-        "verify",
-        "check-rrrs",
-        "synth-rrrs",
-    ],
-)
-def test_every_command_in_every_format(runner, files, name, fmt):
+@pytest.mark.parametrize("name", list(EXIT))
+def test_every_command_in_every_format_has_its_exit_code(runner, files, name, fmt):
     args = commands(files)[name]
     res = runner.invoke(cli, ["--format", fmt, *args])
     if not _allowed(name, fmt):
-        assert res.exit_code == 2 and res.stdout == ""
-        lines = res.stderr.strip().splitlines()
-        assert len(lines) == 1 and f"--format {fmt} is not available" in lines[0]
+        _refused(res, fmt)
         return
-    assert res.exit_code in (0, 1, 2), res.stderr
+    assert res.exit_code == EXIT[name], res.stderr
     assert "Traceback" not in res.stderr and res.stdout.strip()
     out = res.stdout
     if fmt == "json":
@@ -94,6 +121,44 @@ def test_every_command_in_every_format(runner, files, name, fmt):
         ET.fromstring(out.split("\n", 1)[1])
     elif fmt == "github":
         assert all(line.startswith("::") for line in out.splitlines())
+
+
+SWEEP = ["sweep", "new-asymmetric", "--vary", "a13=0.2:0.4:2", "--samples", "90"]
+WRITERS = {
+    "export": (["export", "sg4-M2-P3P4-e1", "-o", "{d}/x.graphml"], "x.graphml"),
+    "synth-rrrs -o": (["synth-rrrs", "new-asymmetric", "-o", "{d}/p.yaml"], "p.yaml"),
+    "sweep": (
+        [*SWEEP, "-o", "{d}/s", "--workers", "0"],
+        "s",
+    ),
+    "draw": (["draw", "sg4-M2-P3P4-e1", "-o", "{d}/a.png"], "a.png"),
+    "animate": (["animate", "sg4-M2-P3P4-e1", "--frames", "4", "-o", "{d}/a.gif"], "a.gif"),
+}
+"""The commands that write a file or a directory: exit 0 in every format they offer (export, draw
+and animate accept every format, whose output goes to stderr only; synth-rrrs -o and sweep offer
+table and json), nothing written under a format refused."""
+
+
+WRITER_CASES = [
+    pytest.param(name, fmt, marks=pytest.mark.slow) if name in ("draw", "animate") else (name, fmt)
+    for name in WRITERS
+    for fmt in FORMATS
+]
+"""Every writer in every format; a picture or an animation is slow (over 0.5 s)."""
+
+
+@pytest.mark.parametrize(("name", "fmt"), WRITER_CASES)
+def test_every_writer_in_every_format_has_its_exit_code(runner, tmp_path, name, fmt):
+    args, written = WRITERS[name]
+    res = runner.invoke(cli, ["--format", fmt, *(a.format(d=tmp_path) for a in args)])
+    allowed = fmt in SYNTH_FORMATS if name in ("synth-rrrs -o", "sweep") else True
+    if not allowed:
+        _refused(res, fmt)
+        assert not (tmp_path / written).exists()
+        return
+    assert res.exit_code == 0, res.stderr
+    assert "Traceback" not in res.stderr and (tmp_path / written).exists()
+    assert res.stdout.strip() if name == "sweep" else res.stdout == ""  # a sweep prints its summary
 
 
 def test_local_format_overrides_the_global_one(runner):
