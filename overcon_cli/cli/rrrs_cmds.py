@@ -90,6 +90,9 @@ def check_rrrs(
     or an output could not be written; 3 internal error; 130 interrupted (Ctrl-C); 141 output
     cut short (broken pipe).
     """
+    from overcon_cli.design.parallel import prestart
+
+    prestart(n_jobs, ("overcon_cli.design.rrrs_batch",))  # the workers' server starts beside this set-up
     from overcon_cli.design.parallel import crashed_check, keep_freed_memory, pool_mapper, without_samples
     from overcon_cli.design.rrrs_batch import CheckSettings, check_batch
     from overcon_cli.output import views

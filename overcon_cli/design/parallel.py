@@ -44,6 +44,7 @@ __all__ = [
     "keep_freed_memory",
     "ordered_map",
     "pool_mapper",
+    "prestart",
     "resolve_jobs",
     "sigint_ignored",
     "without_samples",
@@ -147,18 +148,33 @@ def _chunks(items: Iterable[T], size: int) -> Iterator[list[T]]:
         yield chunk
 
 
-def _pool(jobs: int, context: Any, fn_module: str) -> Any:
+def _context_of(modules: tuple[str, ...]) -> Any:
+    """The start method's context, with the fork server running (it has ``modules`` loaded)."""
     import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
 
     method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
     ctx = multiprocessing.get_context(method)
     if method == "forkserver":
         from multiprocessing import forkserver
 
-        ctx.set_forkserver_preload(["numpy", fn_module])
+        ctx.set_forkserver_preload(["numpy", *modules])  # only the first start reads it
         with sigint_ignored():  # the server, and so every worker forked from it, ignores Ctrl-C
             forkserver.ensure_running()
+    return ctx
+
+
+def prestart(jobs: int, modules: tuple[str, ...]) -> None:
+    """Start the fork server now (``jobs > 1``), so that it loads ``modules`` while this process
+    gets ready: its start-up (a new interpreter importing numpy and the work) runs beside the
+    caller's own instead of after it."""
+    if jobs > 1:
+        _context_of(modules)
+
+
+def _pool(jobs: int, context: Any, modules: tuple[str, ...]) -> Any:
+    from concurrent.futures import ProcessPoolExecutor
+
+    ctx = _context_of(modules)
     return ProcessPoolExecutor(max_workers=jobs, mp_context=ctx, initializer=_init, initargs=(context,))
 
 
@@ -204,6 +220,7 @@ def ordered_map(
     jobs: int,
     on_crash: Callable[[T, str], R] | None = None,
     chunk: int = CHUNK,
+    preload: tuple[str, ...] = (),
 ) -> Iterator[R]:
     """``fn(context, item)`` for every item, in input order, on ``jobs`` worker processes.
 
@@ -223,6 +240,9 @@ def ordered_map(
         (``concurrent.futures.process.BrokenProcessPool``).
     chunk : int
         Items per task.
+    preload : tuple of str
+        Modules the work needs beyond ``fn``'s: the fork server imports them once, so that no
+        worker has to.
     """
     if jobs <= 1:
         for x in items:
@@ -232,7 +252,7 @@ def ordered_map(
 
     todo = _chunks(items, chunk)
     window = jobs * WINDOW_PER_JOB
-    pool = _pool(jobs, context, fn.__module__)
+    pool = _pool(jobs, context, (fn.__module__, *preload))
     flying: deque[tuple[list[T], Any]] = deque()
     try:
         while True:
@@ -250,7 +270,7 @@ def ordered_map(
                 why = f"a worker process died ({exc})"
                 results = _salvage(flying, functools.partial(_flip, on_crash, why))
                 _stop(pool)
-                pool = _pool(jobs, context, fn.__module__)
+                pool = _pool(jobs, context, (fn.__module__, *preload))
             yield from results
     finally:
         _stop(pool)
@@ -287,9 +307,10 @@ def pool_mapper(
     """
 
     def mapper(fn: Callable[[T], R], items: Iterable[T]) -> Iterator[R]:
+        preload = (getattr(fn, "__module__", None) or type(fn).__module__,)  # also a callable object's
         if reduce is None or jobs <= 1:
-            return ordered_map(_call, fn, items, jobs, on_crash)
-        return ordered_map(_call_then, (fn, reduce), items, jobs, on_crash)
+            return ordered_map(_call, fn, items, jobs, on_crash, preload=preload)
+        return ordered_map(_call_then, (fn, reduce), items, jobs, on_crash, preload=preload)
 
     return mapper
 
