@@ -17,6 +17,9 @@ if TYPE_CHECKING:
 
 STDIN = "-"
 PLOT_LIMIT = 50  #: files drawn by ``check-rrrs --plot`` (one figure row each)
+#: files a worker of ``check-rrrs -j N`` gets at a time: a file takes a few ms and every round trip
+#: costs the parent about 1 ms (with 8, the parent took a sixth of a core on 2 cores)
+FILES_PER_TASK = 32
 
 __all__ = ["COMMANDS", "check_rrrs", "synth_rrrs"]
 
@@ -111,7 +114,7 @@ def check_rrrs(
     try:
         with progress(None, "checking") as bar:
             slim = None if table_out or plot_out else without_samples  # what the workers send back
-            mapper = pool_mapper(n_jobs, crashed_check, slim)
+            mapper = pool_mapper(n_jobs, crashed_check, slim, chunk=FILES_PER_TASK)
             for r in check_batch(files, settings, recursive=recursive, read_stdin=_read_stdin, mapper=mapper):
                 sink.add(r)
                 bar.advance()

@@ -54,7 +54,8 @@ T = TypeVar("T")
 R = TypeVar("R")
 C = TypeVar("C")
 
-CHUNK = 8  #: items per task (one round trip to a worker)
+CHUNK = 8  #: items per task (one round trip to a worker: each costs this process ~1 ms)
+_FIRST_CHUNK = 4  #: the first tasks are smaller (doubling up to CHUNK): a short batch is shared out too
 WINDOW_PER_JOB = 4  #: tasks in flight per worker: enough to keep each one busy
 _context: Any = None  # the worker's copy of ``context``
 
@@ -138,12 +139,19 @@ def _run_chunk(fn: Callable[[Any, Any], Any], items: list[Any]) -> list[Any]:
 
 
 def _chunks(items: Iterable[T], size: int) -> Iterator[list[T]]:
+    """Lists of ``size`` items, the first ones shorter (:data:`_FIRST_CHUNK`, doubling).
+
+    >>> [len(c) for c in _chunks(range(100), 32)], [len(c) for c in _chunks(range(20), 8)]
+    ([4, 8, 16, 32, 32, 8], [4, 8, 8])
+    """
+    n = min(size, _FIRST_CHUNK)
     chunk: list[T] = []
     for x in items:
         chunk.append(x)
-        if len(chunk) == size:
+        if len(chunk) == n:
             yield chunk
             chunk = []
+            n = min(size, 2 * n)
     if chunk:
         yield chunk
 
@@ -295,12 +303,14 @@ def pool_mapper(
     jobs: int,
     on_crash: Callable[[Any, str], Any] | None = None,
     reduce: Callable[[Any], Any] | None = None,
+    chunk: int = CHUNK,
 ) -> Callable[[Callable[[T], R], Iterable[T]], Iterator[R]]:
     """A ``mapper(function, items)`` shaped like ``map`` that runs on ``jobs`` worker processes
     (:func:`ordered_map`, ``function`` sent once to each worker): results in input order.
 
     ``reduce``, applied to each result in the worker before it is sent back (``jobs > 1`` only),
-    drops what the caller does not need, so less crosses between processes.
+    drops what the caller does not need, so less crosses between processes. ``chunk`` items go
+    to a worker at a time (more for many cheap items: each round trip costs this process).
 
     >>> list(pool_mapper(1)(abs, [-1, 2, -3]))
     [1, 2, 3]
@@ -309,8 +319,8 @@ def pool_mapper(
     def mapper(fn: Callable[[T], R], items: Iterable[T]) -> Iterator[R]:
         preload = (getattr(fn, "__module__", None) or type(fn).__module__,)  # also a callable object's
         if reduce is None or jobs <= 1:
-            return ordered_map(_call, fn, items, jobs, on_crash, preload=preload)
-        return ordered_map(_call_then, (fn, reduce), items, jobs, on_crash, preload=preload)
+            return ordered_map(_call, fn, items, jobs, on_crash, chunk, preload)
+        return ordered_map(_call_then, (fn, reduce), items, jobs, on_crash, chunk, preload)
 
     return mapper
 

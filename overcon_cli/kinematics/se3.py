@@ -164,7 +164,9 @@ def wrap_angle(x: float) -> float:
     >>> wrap_angle(-np.pi), round(wrap_angle(7.0), 12)
     (3.141592653589793, 0.71681469282)
     """
-    return float(wrap_pi(x))
+    # wrap_pi's arithmetic on one float: Python's % is numpy's mod (fmod, then the divisor's sign)
+    y = (float(x) + math.pi) % TWO_PI - math.pi
+    return y + TWO_PI if y <= -math.pi else y
 
 
 def wrap_deg(x: ArrayLike) -> Array:
