@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -22,7 +23,15 @@ if TYPE_CHECKING:
 
     from overcon_cli.kinematics.rrrs.algebra import Structure
 
-__all__ = ["Arc", "ClosureSet", "arcs_within", "branch_labels", "closure_set"]
+__all__ = [
+    "Arc",
+    "ClosureSet",
+    "arcs_within",
+    "branch_labels",
+    "closure_set",
+    "sample_grid",
+    "sample_grid_trig",
+]
 
 
 @dataclass(frozen=True)
@@ -224,3 +233,36 @@ def closure_set(st: Structure) -> ClosureSet:
         return ClosureSet((Arc(-math.pi, TWO_PI),))
     X, xmax = st.inequality
     return arcs_within(X, xmax, st.phi)
+
+
+def sample_grid(samples: int) -> FloatArray:
+    """``samples`` equally spaced alpha13 in (-pi, pi], radians (the last one is pi; read-only:
+    the same array serves every linkage).
+
+    Parameters
+    ----------
+    samples : int
+        Number of points.
+
+    Returns
+    -------
+    ndarray
+        The inputs, increasing.
+
+    Examples
+    --------
+    >>> np.degrees(sample_grid(4)).tolist()
+    [-90.0, 0.0, 90.0, 180.0]
+    """
+    return sample_grid_trig(samples)[0]
+
+
+@lru_cache(maxsize=8)
+def sample_grid_trig(samples: int) -> tuple[FloatArray, tuple[FloatArray, FloatArray]]:
+    """:func:`sample_grid` and its sines and cosines, computed once per number of samples (the
+    same read-only arrays for every linkage)."""
+    theta = np.asarray(math.pi * (2.0 * (np.arange(samples) + 1.0) / samples - 1.0))
+    out = theta, np.sin(theta), np.cos(theta)
+    for a in out:
+        a.setflags(write=False)
+    return out[0], (out[1], out[2])

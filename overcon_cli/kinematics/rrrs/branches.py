@@ -26,11 +26,12 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from overcon_cli.kinematics.rrrs.arcs import Arc, ClosureSet, branch_labels
+from overcon_cli.kinematics.rrrs.arcs import Arc, ClosureSet, branch_labels, sample_grid
 from overcon_cli.kinematics.rrrs.chain import Trig, branch_angles, solve_points
 from overcon_cli.kinematics.rrrs.params import (
     JIGGLE,
@@ -169,6 +170,46 @@ def _data_noise(
     return noise
 
 
+Layout = tuple["NDArray[np.intp]", "NDArray[np.intp]", "NDArray[np.intp]"]
+
+
+def _layout(arc: Arc, theta: FloatArray, extra: FloatArray) -> Layout:
+    """Where the samples in ``arc`` and the fixed points ``extra`` go along it: ``(idx, where,
+    take)``, the samples' indices in order along the arc, the insertion points of ``extra``
+    among them (as for ``np.insert``) and the gather that merges ``(values at theta, values at
+    extra)`` in that order. A whole turn over the shared sample grid is the same for every
+    linkage: it is worked out once."""
+    if arc.full and theta is sample_grid(theta.size):
+        return _grid_layout(theta.size, arc.start, arc.length)
+    inside = arc.contains(theta)
+    idx = np.flatnonzero(inside)
+    off_s = np.mod(theta[idx] - arc.start, TWO_PI)  # in order along the arc (alpha13 = pi is -pi)
+    roll = int(np.argmin(off_s)) if idx.size else 0  # the samples are in order up to one wrap
+    idx, off_s = np.roll(idx, -roll), np.roll(off_s, -roll)
+    off_e = np.mod(extra - arc.start, TWO_PI)
+    if not arc.full:
+        off_e[0], off_e[-1] = 0.0, arc.length
+    where = np.searchsorted(off_s, off_e, side="right")
+    # np.insert's placement: the i-th new value goes to where[i] + (its rank among the new ones)
+    at = where.copy()
+    at[np.argsort(where, kind="mergesort")] += np.arange(where.size)
+    take = np.empty(idx.size + where.size, dtype=np.intp)
+    old = np.ones(take.size, dtype=bool)
+    old[at] = False
+    take[at] = theta.size + np.arange(where.size)
+    take[old] = idx
+    return idx, where, take
+
+
+@lru_cache(maxsize=8)
+def _grid_layout(samples: int, start: float, length: float) -> Layout:
+    arc = Arc(start, length)
+    out = _layout(arc, sample_grid(samples).copy(), arc.interior())
+    for a in out:
+        a.setflags(write=False)
+    return out
+
+
 def _trace_arc(
     p: RRRSParams,
     st: Structure,
@@ -181,23 +222,15 @@ def _trace_arc(
 ) -> _ArcTrace:
     """Certify an arc at its fixed interior points; the hinge angles traced (samples and fixed
     points, in order along the arc), their ranges and data noise."""
-    inside = arc.contains(theta)
     extra = arc.interior()
     if not arc.full:
         extra = np.concatenate([[arc.start], extra, [arc.start + arc.length]])
     e35, e57, eres = solve_points(p, extra, branch_labels(cs, k, extra), st)
     # the ends of a partial arc are branch points: not certified
     cert_ok = bool(np.all((eres if arc.full else eres[1:-1]) <= cert_tol))
-    idx = np.flatnonzero(inside)
-    off_s = np.mod(theta[idx] - arc.start, TWO_PI)  # in order along the arc (alpha13 = pi is -pi)
-    roll = int(np.argmin(off_s)) if idx.size else 0  # the samples are in order up to one wrap
-    idx, off_s = np.roll(idx, -roll), np.roll(off_s, -roll)
-    off_e = np.mod(extra - arc.start, TWO_PI)
-    if not arc.full:
-        off_e[0], off_e[-1] = 0.0, arc.length
-    where = np.searchsorted(off_s, off_e, side="right")
-    a35 = np.insert(at_samples[0][idx], where, e35)
-    a57 = np.insert(at_samples[1][idx], where, e57)
+    idx, where, take = _layout(arc, theta, extra)
+    a35 = np.concatenate([at_samples[0], e35])[take]  # = np.insert(at_samples[0][idx], where, e35)
+    a57 = np.concatenate([at_samples[1], e57])[take]
     angles = {"alpha35": a35, "alpha57": a57}
     ranges = _ranges(arc, angles)
     small = [key for key in ("alpha35", "alpha57") if LOCK_FLOOR < ranges[key][1] - ranges[key][0] < SUSPECT]

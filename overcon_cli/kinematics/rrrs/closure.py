@@ -83,58 +83,21 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
-from functools import lru_cache
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from overcon_cli.kinematics.rrrs.algebra import structure
-from overcon_cli.kinematics.rrrs.arcs import closure_set
+from overcon_cli.kinematics.rrrs.arcs import closure_set, sample_grid, sample_grid_trig
 from overcon_cli.kinematics.rrrs.assemblies import assemblies, distinct_inputs
 from overcon_cli.kinematics.rrrs.branches import trace_branch
 from overcon_cli.kinematics.rrrs.gap import closure_gap
 from overcon_cli.kinematics.rrrs.intrinsic import Intrinsic, intrinsic
-from overcon_cli.kinematics.rrrs.params import DEFAULT_TOL, RESIDUAL_FACTOR, FloatArray, RRRSParams, U
+from overcon_cli.kinematics.rrrs.params import DEFAULT_TOL, RESIDUAL_FACTOR, RRRSParams, U
 from overcon_cli.kinematics.rrrs.result import Closure
 from overcon_cli.kinematics.rrrs.verdict import decide
 from overcon_cli.kinematics.se3 import wrap_angle
 
-if TYPE_CHECKING:
-    from overcon_cli.kinematics.rrrs.chain import Trig
-
 __all__ = ["rounding_floor", "sample_grid", "solve", "tolerance"]
-
-
-def sample_grid(samples: int) -> FloatArray:
-    """``samples`` equally spaced alpha13 in (-pi, pi], radians (the last one is pi; read-only:
-    the same array serves every linkage).
-
-    Parameters
-    ----------
-    samples : int
-        Number of points.
-
-    Returns
-    -------
-    ndarray
-        The inputs, increasing.
-
-    Examples
-    --------
-    >>> np.degrees(sample_grid(4)).tolist()
-    [-90.0, 0.0, 90.0, 180.0]
-    """
-    return _sample_grid(samples)[0]
-
-
-@lru_cache(maxsize=8)
-def _sample_grid(samples: int) -> tuple[FloatArray, Trig]:
-    """The sample grid and its sines and cosines, computed once per number of samples."""
-    theta = np.asarray(math.pi * (2.0 * (np.arange(samples) + 1.0) / samples - 1.0))
-    out = theta, np.sin(theta), np.cos(theta)
-    for a in out:
-        a.setflags(write=False)
-    return out[0], (out[1], out[2])
 
 
 def rounding_floor(ip: Intrinsic) -> float:
@@ -205,7 +168,7 @@ def solve(p: RRRSParams, samples: int = 3600, tol: float = DEFAULT_TOL) -> Closu
     st0 = replace(st, phi=0.0)  # the same polynomials; inputs psi = alpha13 - phi
     q = ip.kinematic(p.name)  # link scale 1, a13 = 0: what the floats are computed on
     q0 = ip.kinematic(p.name, turned=False)  # the same at azimuth 0: isolated closures and the gap
-    theta, trig = _sample_grid(int(samples))
+    theta, trig = sample_grid_trig(int(samples))
     floor = rounding_floor(ip)
     tol_used, cert_tol = max(float(tol), floor), max(DEFAULT_TOL, floor)
     cs = closure_set(st)
