@@ -181,9 +181,40 @@ def coaxial_pairs(points: Array, dirs: Array) -> set[tuple[int, int]]:
     return {(int(i) + 1, int(j) + 1) for i, j in zip(ii, jj, strict=True)}
 
 
+TIE = 1e-9
+"""Kernel rows whose norms agree to this (relative) are taken as equal: the lowest joint wins."""
+
+
+def canonical_kernel(K: Array) -> Array:
+    """The orthonormal basis of the column space of ``K`` that does not depend on which basis
+    ``K`` is (an SVD's kernel basis of a space of dimension > 1 is any rotation of another, and
+    which one depends on the BLAS kernel the machine runs).
+
+    Pivot joints are picked greedily, each the one whose kernel row is longest once the rows
+    picked are projected out (a length no rotation of the basis changes; near ties, to
+    :data:`TIE`, go to the lowest joint); the basis that is the identity on the pivot rows is
+    then orthonormalized in order (QR with a positive diagonal, which is unique).
+
+    >>> K = np.linalg.qr(np.random.default_rng(0).normal(size=(5, 2)))[0]
+    >>> R = np.array([[0.6, -0.8], [0.8, 0.6]])
+    >>> bool(np.allclose(canonical_kernel(K), canonical_kernel(K @ R)))
+    True
+    """
+    rest, rows = K.copy(), []
+    for _ in range(K.shape[1]):
+        norms = np.einsum("ij,ij->i", rest, rest)
+        i = int(np.flatnonzero(norms >= norms.max() * (1.0 - TIE))[0])
+        rows.append(i)
+        v = rest[i] / np.sqrt(norms[i])
+        rest = rest - np.outer(rest @ v, v)
+    q, r = np.linalg.qr(K @ np.linalg.inv(K[rows]))
+    out: Array = q * np.sign(np.diag(r))
+    return out
+
+
 def _start_directions(K: Array, rng: np.random.Generator) -> Array:
     q, _ = np.linalg.qr(rng.normal(size=(K.shape[1], K.shape[1])))
-    out: Array = K @ q
+    out: Array = canonical_kernel(K) @ q
     return out
 
 

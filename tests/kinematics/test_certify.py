@@ -1,4 +1,5 @@
 import json
+import re
 
 import numpy as np
 import pytest
@@ -49,12 +50,17 @@ def test_generic_7r_moves_and_generic_6r_is_rigid():
     assert c6.certified and c6.instantaneous_mobility == 0
 
 
-def test_rank_change_at_a_bifurcation_is_reported():
+@pytest.mark.parametrize("seed", [0, 1])
+def test_a_flat_parallelogram_at_its_bifurcation_is_not_certified_and_says_why(seed):
+    """Instantaneous mobility 2 is not a 2-DoF motion: each path stops at once, with the rank
+    change it meets or the corrector pulling it back (which one depends on the direction drawn,
+    a floating-point matter; both say the loop does not move that way)."""
     pts = np.zeros((4, 3))
     pts[:, 0] = [0.0, 1.0, 0.5, -0.5]  # four parallel axes in one plane: a flat parallelogram
-    c = cert.certify(pts, np.tile([0.0, 0.0, 1.0], (4, 1)), 1, np.random.default_rng(0))
+    c = cert.certify(pts, np.tile([0.0, 0.0, 1.0], (4, 1)), 1, np.random.default_rng(seed))
     assert c.instantaneous_mobility == 2 and c.finite_mobility == 0 and not c.certified
-    assert "rank 2 -> 3" in c.reason
+    stops = re.findall(r"path \d stopped at 0 rad: (rank 2 -> 3|no motion that way)", c.reason)
+    assert len(stops) == 2, c.reason
 
 
 @pytest.mark.parametrize("spec", [(("P", 2), ("S", 5)), (("S", 2), ("P", 5)), (("S", 5), ("S", 2))])
@@ -171,3 +177,43 @@ def test_a_bounded_motion_that_comes_back_closes():
     c = cert.certify(pts, dirs, 1, np.random.default_rng(0))
     assert c.certified, c.reason
     assert c.path_rad < 1.0 and all(p.closed and not p.bounded for p in c.paths)
+
+
+def _rotated_kernels(monkeypatch, angle: float) -> None:
+    """Every kernel basis of dimension 2 or more turned by ``angle`` in its first two columns
+    (another orthonormal basis of the same space, as another BLAS kernel's SVD may give)."""
+    real = cert.rank_and_kernel
+
+    def turned(J):
+        r, K = real(J)
+        if K.shape[1] >= 2:
+            R = np.eye(K.shape[1])
+            R[:2, :2] = [[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]]
+            K = K @ R
+        return r, K
+
+    monkeypatch.setattr(cert, "rank_and_kernel", turned)
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_the_certified_paths_do_not_depend_on_which_kernel_basis_the_svd_gives(monkeypatch, seed):
+    """The start directions are drawn in a canonical basis of the kernel, so a machine whose SVD
+    returns another basis (another OpenBLAS kernel) follows the same paths; before, path_rad
+    differed by up to 0.117 rad between kernels and the recommended motors of 132 of the 145
+    certified bondings with them."""
+    rng = np.random.default_rng(seed)
+    pts, dirs = rng.normal(size=(9, 3)), rng.normal(size=(9, 3))  # a generic 9R: mobility 3
+    ref = cert.certify(pts, dirs, 3, np.random.default_rng(seed))
+    assert ref.instantaneous_mobility == 3
+    _rotated_kernels(monkeypatch, 0.7)
+    got = cert.certify(pts, dirs, 3, np.random.default_rng(seed))
+    assert got.path_rad == pytest.approx(ref.path_rad, abs=1e-9)
+    for p, q in zip(ref.paths, got.paths, strict=True):
+        np.testing.assert_allclose(p.samples[-1], q.samples[-1], atol=1e-8)
+
+
+def test_the_canonical_kernel_is_an_orthonormal_basis_of_the_same_space():
+    K = np.linalg.qr(np.random.default_rng(5).normal(size=(9, 3)))[0]
+    C = cert.canonical_kernel(K)
+    np.testing.assert_allclose(C.T @ C, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(K @ (K.T @ C), C, atol=1e-12)  # in the span of K
