@@ -229,9 +229,10 @@ def test_a_refused_ground_or_motor_set_names_the_parameter_not_a_flag(api_cat):
     assert exc.value.param == "ground" and isinstance(exc.value, DomainError)
     with pytest.raises(oc.ParameterError, match=r"^motors 1,2: sg2-M4-P4S5-e1 has mobility 4"):
         oc.export(b, "mjcf", motors=(1, 2))
-    assert oc.export(b, "mjcf", ground=6, motors=(6, 1, 2, 9)) == oc.export(b, "mjcf", ground=6)
-    with pytest.raises(oc.ParameterError, match=r"^motors 6,1,2,9: only a MuJoCo model has motors$"):
-        oc.export(b, "graphml", motors=(6, 1, 2, 9))
+    recommended = b.subject().motors(6)
+    assert oc.export(b, "mjcf", ground=6, motors=recommended) == oc.export(b, "mjcf", ground=6)
+    with pytest.raises(oc.ParameterError, match=r"^motors 6,7,9,2: only a MuJoCo model has motors$"):
+        oc.export(b, "graphml", motors=(6, 7, 9, 2))
 
 
 def test_export_of_a_params_file_and_a_bad_format(api_cat):

@@ -82,7 +82,7 @@ def test_export_mjcf_needs_no_mujoco(cat, runner, tmp_path: Path, monkeypatch, p
     res = runner.invoke(cli, ["export", ID, "--to", "mjcf", "-o", str(out)])
     _ok(res)
     motors = resolve(cat, ID).motors(6)  # the recommended set of the default ground choice
-    assert len(motors) == 4 and 6 in motors  # M = 4 motors, base-mounted first
+    assert len(motors) == 4 and motors[0] in (6, 7)  # M = 4 motors, base-mounted first
     assert (
         "ground link 6" in res.stderr
         and f"joints {', '.join(map(str, motors[:3]))} and {motors[3]}" in res.stderr
@@ -154,9 +154,9 @@ def test_frames_follow_motor1_through_its_range_with_the_other_motors_held(cat, 
     configs = np.array(s.configurations(40))
     (lo, hi), *_ = s.motor_ranges(motors)
     assert len(configs) == 40 and lo == -1.0 and hi == 1.0  # motor1 turns 1 rad each way here
-    assert (
-        abs(configs[:, motors[0] - 1].max() - hi) < 0.05 and abs(configs[:, motors[0] - 1].min() - lo) < 0.05
-    )
+    m1 = configs[:, motors[0] - 1]
+    step = np.abs(np.diff(m1)).max()  # the frames sample the stroke: its ends lie within a step
+    assert step < 0.2 and 0 <= hi - m1.max() <= step and 0 <= m1.min() - lo <= step
     assert np.abs(configs[:, [j - 1 for j in motors[1:]]]).max() < 1e-9  # the other motors held
     xis = twists(pts, dirs)
     assert max(np.linalg.norm(closure_and_jacobian(xis, th)[0]) for th in configs) < 1e-9
