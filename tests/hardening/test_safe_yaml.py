@@ -275,10 +275,20 @@ def test_missing_and_odd_names(tmp_path: Path) -> None:
     assert_one_line(str(_catch(read_document, odd)))
 
 
-@pytest.mark.skipif(os.geteuid() == 0, reason="root reads everything")
-def test_permission(tmp_path: Path) -> None:
+def test_an_unreadable_file_is_one_line_saying_permission_denied(tmp_path: Path, monkeypatch) -> None:
     p = write(tmp_path / "p.yaml", GOOD)
     p.chmod(0)
+    if os.geteuid() == 0:  # root reads everything (CI runs as root): the kernel's refusal simulated
+        import errno
+
+        real = os.open
+
+        def refused(path, *args, **kwargs):
+            if os.fspath(path) == os.fspath(p):
+                raise PermissionError(errno.EACCES, "Permission denied", os.fspath(path))
+            return real(path, *args, **kwargs)
+
+        monkeypatch.setattr(os, "open", refused)
     with pytest.raises(InputFileError, match="permission denied"):
         read_document(p)
 
