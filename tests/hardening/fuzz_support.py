@@ -29,6 +29,7 @@ from overcon_cli.data.catalog import load_catalog
 from overcon_cli.design.rrrs_check import display_path, synthesize
 from overcon_cli.kinematics.rrrs import RRRSParams
 from tests.conftest import examples
+from tests.support.waiting import HANG_GUARD_S as WAIT_GUARD_S
 
 SAMPLES = "360"  # enough for the verdicts of the documents below, fast
 VERDICTS = {"mobile", "idle", "rigid", "unassemblable"}
@@ -37,7 +38,7 @@ FUZZ = settings(  # OVERCON_FUZZ_EXAMPLES=500 (or HYPOTHESIS_PROFILE=explore) fo
     max_examples=examples(int(os.environ.get("OVERCON_FUZZ_EXAMPLES", "20"))),
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
 )
-HANG_GUARD_S = 600.0
+HANG_GUARD_S = WAIT_GUARD_S
 """A subprocess still running after this long has hung (killed, and its test fails); it is no
 speed limit: the slowest command of the suite takes a few seconds even on a loaded machine."""
 RIGID = RRRSParams(0.2, 1.0, 0.3, 1.1, 0.5, 1.4, 0.6, 1.0, 1.0, 0.4, 0.7, name="generic")

@@ -17,10 +17,12 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import pytest
 from hypothesis import strategies as st
 
 from tests.hardening.fuzz_support import HANG_GUARD_S, overcon_argv
 from tests.parallel.test_jobs_cli import _session_alive as session_alive
+from tests.support.waiting import wait_until
 
 __all__ = [
     "HOSTILE_NAMES",
@@ -113,15 +115,16 @@ def run_stopped(
                 if not sent and _holds(path, fd, marker):
                     (os.killpg if group else os.kill)(proc.pid, sig)
                     sent = True
-                assert time.monotonic() - start < HANG_GUARD_S, f"{args[:4]}... still running (hang guard)"
+                if time.monotonic() - start > HANG_GUARD_S:
+                    pytest.fail(
+                        f"hang guard ({HANG_GUARD_S:g} s): {args[:4]}... still running", pytrace=False
+                    )
                 tick.wait(0.02)
         finally:
             if proc.poll() is None:
                 os.killpg(proc.pid, signal.SIGKILL)
                 proc.wait()
-        while session_alive(proc.pid):
-            assert time.monotonic() - start < HANG_GUARD_S, f"left running: {session_alive(proc.pid)}"
-            tick.wait(0.05)
+        wait_until(lambda: not session_alive(proc.pid), lambda: f"left running: {session_alive(proc.pid)}")
         out.seek(0)
         err.seek(0)
         return Stopped(proc.returncode, out.read(), err.read(), sent)

@@ -5,12 +5,12 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 
 from overcon_cli.cli import cli
+from tests.support.waiting import wait_until
 
 GUARD = 600.0  # seconds: a hang guard, not a speed check
 
@@ -92,10 +92,7 @@ def _start(args, **kw):
 
 
 def _nothing_left(proc):
-    deadline = time.monotonic() + 60
-    while _session_alive(proc.pid):
-        assert time.monotonic() < deadline, f"left running: {_session_alive(proc.pid)}"
-        time.sleep(0.1)
+    wait_until(lambda: not _session_alive(proc.pid), f"left running after the stop: pid {proc.pid}'s session")
 
 
 VERIFY_ALL = ["--format", "jsonl", "verify", "--conditions", "all", "--include-uncertified", "-j", "2"]

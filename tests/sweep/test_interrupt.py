@@ -7,35 +7,35 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 
 from overcon_cli.design.sweep import make_spec, run_partition
 from overcon_cli.design.sweep_store import MANIFEST
+from tests.support.waiting import HANG_GUARD_S, wait_until
 
 pytestmark = pytest.mark.slow
 
 FAMILY, VARY = "bennett-spherical", ["alpha46=-170:170:200", "h=-1.2:1.2:100"]
-GUARD = 120.0  # seconds: a hang guard, not a speed check
+GUARD = HANG_GUARD_S  # seconds: a hang guard, not a speed check
+
+
+def _session(sid):
+    """The live processes of session ``sid`` (zombies excluded)."""
+    alive = []
+    for d in Path("/proc").iterdir():
+        try:
+            fields = (d / "stat").read_text().rsplit(")", 1)[1].split() if d.name.isdigit() else []
+        except OSError:
+            continue
+        if fields and int(fields[3]) == sid and fields[0] != "Z":
+            alive.append(d.name)
+    return alive
 
 
 def _nothing_left(sid):
-    deadline = time.monotonic() + GUARD
-    while True:
-        alive = []
-        for d in Path("/proc").iterdir():
-            try:
-                fields = (d / "stat").read_text().rsplit(")", 1)[1].split() if d.name.isdigit() else []
-            except OSError:
-                continue
-            if fields and int(fields[3]) == sid and fields[0] != "Z":
-                alive.append(d.name)
-        if not alive:
-            return
-        assert time.monotonic() < deadline, f"left running: {alive}"
-        time.sleep(0.1)
+    wait_until(lambda: not _session(sid), lambda: f"left running: {_session(sid)}")
 
 
 def _start(out, workers):
@@ -69,11 +69,12 @@ def test_a_stopped_sweep_keeps_whole_partition_files(tmp_path, cat, sig, code, w
         pytest.importorskip("distributed")
     out = tmp_path / "d"
     proc = _start(out, workers)
-    deadline = time.monotonic() + GUARD
-    while len(list(out.glob("part-*"))) < 3:
+
+    def three_written():
         assert proc.poll() is None, proc.communicate()
-        assert time.monotonic() < deadline, "no partition written"
-        time.sleep(0.02)
+        return len(list(out.glob("part-*"))) >= 3
+
+    wait_until(three_written, "no partition written", poll_s=0.02)
     if sig == signal.SIGINT:
         os.killpg(proc.pid, sig)  # Ctrl-C reaches the whole group: the workers too
     else:
