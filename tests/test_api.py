@@ -96,6 +96,7 @@ def test_verdicts_classes_and_formats_are_literal_types():
         ({"conditions": "all"}, ["--conditions", "all"]),
     ],
 )
+@pytest.mark.slow
 def test_a_selection_is_what_enumerate_lists_with_the_same_filters(api_cat, runner, filters, flags):
     listed = [b["id"] for b in _enumerate(runner, *flags)["bondings"]]
     assert api_cat.select(**filters).ids == tuple(listed)
@@ -215,6 +216,7 @@ def test_rrrs_errors_name_the_key_not_a_flag():
 
 
 @pytest.mark.parametrize("fmt", EXPORT_FORMATS)
+@pytest.mark.slow
 def test_export_is_what_the_export_command_writes(api_cat, runner, fmt):
     b = api_cat["sg2-M4-P4S5-e1"]
     res = runner.invoke(cli, ["export", b.id, "--to", fmt, "-o", "-"])

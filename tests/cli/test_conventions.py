@@ -234,6 +234,7 @@ def test_check_rrrs_completes_file_names(runner):
     assert runner.invoke(cli, [], env=env, prog_name="overcon").stdout.splitlines() == ["file,examples/mob"]
 
 
+@pytest.mark.slow
 def test_an_empty_selection_is_said_not_passed(runner):
     """``verify`` with nothing to verify cannot pass (exit 2); ``enumerate`` says it listed none."""
     res = runner.invoke(cli, ["verify", "--id", "zzz*"])

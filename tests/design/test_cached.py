@@ -190,6 +190,7 @@ def _first(doc, certified):
         ("an ee joint as a float", True, ("witness", "ee_link", 0), float),
     ],
 )
+@pytest.mark.slow
 def test_a_tampered_cache_entry_with_a_valid_seal_is_not_believed_and_is_replaced(
     reference, runner, tmp_path, case, certified, path, value
 ):
@@ -257,6 +258,7 @@ def test_a_deeply_nested_cache_file_is_said_once_and_replaced(reference, runner,
     ],
     ids=["empty", "text", "other-format", "list", "entries-list", "undecodable"],
 )
+@pytest.mark.slow
 def test_an_unusable_cache_file_is_recomputed(reference, runner, tmp_path, content):
     out, name, _ = reference
     path = tmp_path / name

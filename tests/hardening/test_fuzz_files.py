@@ -171,6 +171,7 @@ def test_a_real_ctrl_c_is_one_line_and_exit_130(tmp_path):
 
 
 @pytest.mark.parametrize("fmt", ["json", "table"])
+@pytest.mark.slow
 def test_a_stdout_that_cannot_encode_the_names_keeps_every_record(zoo, tmp_path, fmt):
     """``PYTHONIOENCODING=ascii``: non-ASCII names are escaped, never a lost record or exit 3."""
     args, expected = _expected(zoo, ["bidi-name", "esc-name", "markup-name", "directory"])
@@ -193,6 +194,7 @@ def test_a_stdout_that_cannot_encode_the_names_keeps_every_record(zoo, tmp_path,
         ["catalog", "list"],
     ],
 )
+@pytest.mark.slow
 def test_a_closed_pipe_is_quiet_and_exits_141(args):
     """``overcon ... | head`` where the reader has gone: no message, exit 141 (128 + SIGPIPE),
     never 1 (which says a check failed) as click and rich would have it."""

@@ -745,6 +745,7 @@ def _depth(obj: object) -> int:
 @pytest.mark.parametrize("fast", SLOW_PYTHON_LOADERS)
 @given(data=_JSON)
 @FUZZ
+@pytest.mark.slow
 def test_json_documents_round_trip(fast: bool, data: object) -> None:
     """JSON is YAML 1.2: any JSON text (within the limits) reads back as the same value."""
     assume(_depth(data) <= 20)

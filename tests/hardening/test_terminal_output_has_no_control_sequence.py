@@ -38,6 +38,7 @@ COMMANDS = {
 
 @pytest.mark.parametrize("fmt", FORMATS)
 @pytest.mark.parametrize("command", sorted(COMMANDS))
+@pytest.mark.slow
 def test_catalog_text_is_escaped_in_every_format(runner, hostile_catalog, command, fmt):
     res = runner.invoke(cli, ["--catalog", str(hostile_catalog), "--format", fmt, *COMMANDS[command]])
     if res.exit_code == 2 and "format" in res.stderr:  # a command without a table for it

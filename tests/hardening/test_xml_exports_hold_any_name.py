@@ -129,6 +129,7 @@ def test_a_bonding_of_a_hostile_catalog_exports_well_formed_xml(runner, tmp_path
 
 
 @pytest.mark.parametrize("title", [*HOSTILE_NAMES, "$x^$"])
+@pytest.mark.slow
 def test_a_drawn_svg_is_well_formed_whatever_the_title(runner, tmp_path, title):
     pytest.importorskip("matplotlib")
     res = runner.invoke(cli, ["draw", BONDING, "-o", str(tmp_path / "d.svg"), "--title", title])

@@ -32,6 +32,7 @@ def test_relation_gives_n_minus_5(rel, a, b):
 
 
 @pytest.mark.parametrize(("rel", "a", "b"), WORKING[:1] + WORKING[4:5] + WORKING[7:8])
+@pytest.mark.slow
 def test_the_independent_checker_agrees(rel, a, b):
     loop = Loop.of(a, b)
     rng = np.random.default_rng(12)

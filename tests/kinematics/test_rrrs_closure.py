@@ -367,6 +367,7 @@ def _off(p: RRRSParams, key: str, eps: float) -> RRRSParams:
 @pytest.mark.parametrize("fid", FAMILY_IDS)
 @given(seed=st.integers(0, 10_000))
 @FAST
+@pytest.mark.slow
 def test_family_members_move_genuinely_and_perturbations_do_not(fid: str, seed: int) -> None:
     p = _member(fid, seed)
     c = solve(p, samples=360)
@@ -384,6 +385,7 @@ def test_family_members_move_genuinely_and_perturbations_do_not(fid: str, seed: 
 @given(seed=st.integers(0, 10_000), sign=st.sampled_from([-1.0, 1.0]))
 @FAST
 @example(seed=474, sign=-1.0)  # bennett-spherical, h = 3.8e-5: the 1e-9 miss changes r3 by 7.6e-14 only
+@pytest.mark.slow
 def test_random_near_misses_1e9_are_not_mobile(fid: str, seed: int, sign: float) -> None:
     p = _member(fid, seed)
     key = BREAKING[fid][(seed // 7) % len(BREAKING[fid])]

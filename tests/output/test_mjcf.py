@@ -10,8 +10,8 @@ other motors held at 0. Measured: the driven joint follows within 0.05 rad at ev
 loop stays closed within 1e-4 of the model size (site pairs and equality rows, every 10 ms), the
 motor reaches both ends of its range (no stall), and every hinge agrees within 0.01 rad, at the
 end of each hold, with an independent product-of-exponentials continuation (``mockgeo.follow``)
-with the same motors held. The 92 models are slow (marked); four of them, the README's featured
-model among them, run in the quick suite.
+with the same motors held. The 92 models are slow (marked) but the README's featured model, which
+runs in the quick loop.
 
 RRRS: a mobile linkage of the catalog's new-asymmetric family follows with hinge 2 turning as the
 closed-form closure says; the rigid linkages RRRSParams(0.2, 1.0, 0.3, 1.1, 0.5, 1.4, 0.6, 1.0,
@@ -86,7 +86,9 @@ def _drive_every_motor(cat, ident: str) -> None:
             np.testing.assert_allclose(q, ref[:, j - 1], atol=TOL_HINGE, err_msg=f"motor {m}, joint {j}")
 
 
-@pytest.mark.parametrize("ident", QUICK)
+@pytest.mark.parametrize(
+    "ident", [QUICK[0], *(pytest.param(i, marks=pytest.mark.slow) for i in QUICK[1:])]
+)  # the featured model in the quick loop, one of each other M with the slow tests
 def test_a_representative_bonding_is_driven_by_each_motor_in_turn(cat, ident: str) -> None:
     _drive_every_motor(cat, ident)
 
