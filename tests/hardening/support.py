@@ -3,7 +3,7 @@ text, and strict readers for every document the tool writes.
 
 A signal is sent when a file (stdout, stderr or another output) first holds given bytes: an
 event, never a time, so a loaded machine stops the run at the same point. Time limits here are
-hang guards only (:data:`~tests.hardening.fuzz_support.HANG_GUARD_S`).
+hang guards only (:func:`tests.support.waiting.wait_until`).
 """
 
 from __future__ import annotations
@@ -12,15 +12,12 @@ import os
 import signal
 import subprocess
 import tempfile
-import threading
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
-import pytest
 from hypothesis import strategies as st
 
-from tests.hardening.fuzz_support import HANG_GUARD_S, overcon_argv
+from tests.hardening.fuzz_support import overcon_argv
 from tests.parallel.test_jobs_cli import _session_alive as session_alive
 from tests.support.waiting import wait_until
 
@@ -109,17 +106,17 @@ def run_stopped(
         )
         fd = {"stdout": out.fileno(), "stderr": err.fileno()}.get(str(watch))
         path = None if fd is not None else Path(cwd, watch)
-        start, sent, tick = time.monotonic(), False, threading.Event()
+        sent = False
+
+        def ended() -> bool:  # the signal goes once the marker is out
+            nonlocal sent
+            if not sent and _holds(path, fd, marker):
+                (os.killpg if group else os.kill)(proc.pid, sig)
+                sent = True
+            return proc.poll() is not None
+
         try:
-            while proc.poll() is None:
-                if not sent and _holds(path, fd, marker):
-                    (os.killpg if group else os.kill)(proc.pid, sig)
-                    sent = True
-                if time.monotonic() - start > HANG_GUARD_S:
-                    pytest.fail(
-                        f"hang guard ({HANG_GUARD_S:g} s): {args[:4]}... still running", pytrace=False
-                    )
-                tick.wait(0.02)
+            wait_until(ended, f"{args[:4]}... still running", poll_s=0.02)
         finally:
             if proc.poll() is None:
                 os.killpg(proc.pid, signal.SIGKILL)
