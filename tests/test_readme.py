@@ -147,3 +147,47 @@ def test_the_architecture_table_names_every_module_in_its_layer():
         key = f"`{sub.split('/')[1]}/` ("
         row = next(r for r in rows.values() if key in r)
         assert mods <= named(row.split(key, 1)[1].split(")", 1)[0]), sub
+
+
+@pytest.mark.slow
+def test_the_actuation_figures_are_the_computed_ones(cat, catalogue):
+    """The README's figures about which joints to drive (section *Which joints to drive* and the
+    MuJoCo section) are what the recommended sets and their strokes give."""
+    from overcon_cli.design.subjects import resolve
+
+    text = " ".join(README.split())
+    m = re.search(
+        r"2 motors on the ground link in (\d+), 1 in (\d+) and none in (\d+); of all (\d+) "
+        r"ground choices of the (\d+) certified bondings, (\d+) recommended sets meet",
+        text,
+    )
+    assert m is not None
+    grounds = [g for b in catalogue.listed() for g in catalogue.certifications[b.id].ground_choices]
+    singular = sum(bool(g.actuation is not None and g.actuation.singular_at) for g in grounds)
+    assert [int(x) for x in m.groups()[3:]] == [len(grounds), len(catalogue.listed()), singular]
+    base, short, narrowest = [0, 0, 0], 0, None
+    angular = [b for b in catalogue.listed() if b.group.cls == "angular"]
+    for b in angular:
+        s = resolve(cat, b.id)
+        act = s.actuation(s.default_ground())
+        base[act.base_mounted] += 1
+        ranges = list(zip(act.motors, s.motor_ranges(act.motors), strict=True))
+        short += any(min(-lo, hi) < 1.0 for _, (lo, hi) in ranges)
+        for j, (lo, hi) in ranges:
+            if narrowest is None or hi - lo < narrowest[0]:
+                narrowest = (hi - lo, j, b.id, lo, hi)
+    assert [int(x) for x in m.groups()[:3]] == base[::-1]
+    m = re.search(rf"(\d+) of the {len(angular)} have a motor that cannot turn 1 rad", text)
+    assert m is not None and int(m.group(1)) == short
+    assert narrowest is not None
+    _, j, ident, lo, hi = narrowest
+    assert f"the narrowest is joint {j} of `{ident}`, −{-lo:.2f} … +{hi:.2f} rad" in text
+    featured = resolve(cat, "sg2-M4-P4S5-e1")
+    motors = featured.motors(6)
+    assert f"ground 6 turns each of its motors {', '.join(map(str, motors[:-1]))} and {motors[-1]}" in text
+    assert all((lo, hi) == (-1.0, 1.0) for lo, hi in featured.motor_ranges(motors))
+    an = featured.actuation_analysis  # the best set on both ground joints, as the README says it
+    both = max((x for x in an.sets if {6, 7} <= set(x.motors)), key=lambda x: x.min_sigma)
+    best = max(x.min_sigma for x in an.sets)
+    assert f"({' '.join(map(str, both.motors))}) meets an actuation singularity" in text
+    assert both.min_sigma == 0.0 and f"against {best:.2f} for the best set" in text
